@@ -39,6 +39,11 @@ ControllerConfig ControllerConfig::FromDescription(const RobotDescription& robot
   return c;
 }
 
+void ControllerConfig::SetTouchdown(double timeout_s, double tolerance_m) {
+  core.touchdown_timeout_ticks = std::max(0, static_cast<int>(std::lround(timeout_s * core.control_rate_hz)));
+  core.touchdown_tolerance_m = tolerance_m;
+}
+
 void ControllerConfig::SetTimeouts(double deadman_s, double startup_window_s) {
   deadman_ticks = std::max(1, static_cast<int>(std::lround(deadman_s * core.control_rate_hz)));
   startup_window_ticks =
@@ -307,6 +312,10 @@ joint_cmd_t Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
       core_.SetGait(p);
     }
     const bool move = !deadman_ && armed_;
+    // Touch-down confirmation uses the measured pose only while it is fresh: the state of
+    // this tick (lockstep) or of the last two periods (wall clock).
+    const bool fresh_state = have_state_ && tick - state_seen_tick_ <= 2;
+    core_.SetMeasured(fresh_state ? &measured_ : nullptr);
     core_.Step(move ? MotionOf(active_) : MotionCommand{});
     if (deadman_) {
       if (released_)
@@ -377,6 +386,9 @@ gait_status_t Controller::Status() const {
   s.stride_m = core_.gait().stride_m;
   s.foot_height_m = core_.gait().foot_height_m;
   s.saturation_count = core_.saturation_count();
+  s.awaiting_touchdown = core_.awaiting_touchdown();
+  s.touchdown_wait_count = core_.touchdown_wait_count();
+  s.touchdown_timeout_count = core_.touchdown_timeout_count();
   s.deadman = deadman_;
   s.estop = estop_;
   s.active_sender = holder_;

@@ -58,6 +58,8 @@ struct ControllerConfig {
   static ControllerConfig FromDescription(const RobotDescription& robot);
   /// Sets deadman_ticks and startup_window_ticks from seconds at the core's rate.
   void SetTimeouts(double deadman_s, double startup_window_s);
+  /// Sets the core's touch-down confirmation: timeout in seconds (0 = off), tolerance in m.
+  void SetTouchdown(double timeout_s, double tolerance_m);
   /// Throws std::invalid_argument naming the field.
   void Validate() const;
 };

@@ -1,7 +1,10 @@
 #include "gait_controller/gait_core.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hexapod::gait {
@@ -56,6 +59,9 @@ GaitCoreConfig GaitCoreConfig::FromDescription(const RobotDescription& robot) {
   c.ik.max_joint_step_rad = robot.servo.no_load_speed_rad_s / c.control_rate_hz;
   // The joint-space ramp runs at a quarter of the servo's speed: it moves an unloaded leg.
   c.ramp_step_rad = 0.25 * c.ik.max_joint_step_rad;
+  // Wait up to 0.2 s for a late touch-down: four servo time constants at the XL430's default
+  // position gain (gait_controller/README.md, "Touch-down confirmation").
+  c.touchdown_timeout_ticks = std::max(1, static_cast<int>(std::lround(0.2 * c.control_rate_hz)));
   return c;
 }
 
@@ -80,6 +86,10 @@ void GaitCoreConfig::Validate() const {
   if (gait.k_max < 1 || gait.k_max > 10000)
     fail("k_max must be in 1..10000, got " + std::to_string(gait.k_max));
   if (stand_rise_ticks < 1) fail("stand rise ticks must be >= 1");
+  if (touchdown_timeout_ticks < 0 || touchdown_timeout_ticks > 10000)
+    fail("touch-down timeout must be in 0..10000 ticks, got " +
+         std::to_string(touchdown_timeout_ticks));
+  positive(touchdown_tolerance_m, "touch-down tolerance (m)");
 }
 
 GaitCore::GaitCore(const RobotDescription& robot, const GaitCoreConfig& config)
@@ -114,6 +124,8 @@ void GaitCore::Reset(const JointArray& q, Mode mode) {
   }
   offset_.setZero();
   swing_ = Swing{};
+  awaiting_touchdown_ = false;
+  touchdown_waited_ = 0;
   sequence_.clear();
   action_ = 0;
   action_tick_ = 0;
@@ -378,19 +390,79 @@ bool GaitCore::SequenceStep(const MotionCommand& c) {
   return action_ >= sequence_.size();
 }
 
+void GaitCore::SetMeasured(const JointArray* q) {
+  have_measured_ = q != nullptr;
+  if (q) measured_ = *q;
+}
+
+std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
+                                               const JointArray& measured,
+                                               const std::array<bool, kNumLegs>& stance) {
+  FootArray feet;
+  int n = 0;
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kNumLegs; ++i) {
+    feet[i] = kin.leg(i).FootPosition(measured[i]);
+    if (!stance[i]) continue;
+    const Eigen::Vector3d row(1, feet[i].x(), feet[i].y());
+    ata += row * row.transpose();
+    atb += row * feet[i].z();
+    ++n;
+  }
+  std::array<double, kNumLegs> out;
+  out.fill(std::numeric_limits<double>::quiet_NaN());
+  if (n < 3 || !(std::abs(ata.determinant()) > 1e-12)) return out;
+  const Eigen::Vector3d plane = ata.ldlt().solve(atb);  // z = a + b x + c y
+  for (int i = 0; i < kNumLegs; ++i)
+    out[i] = feet[i].z() - (plane[0] + plane[1] * feet[i].x() + plane[2] * feet[i].y());
+  return out;
+}
+
+bool GaitCore::AwaitTouchdown() {
+  if (config_.touchdown_timeout_ticks == 0 || !have_measured_) return false;
+  std::array<bool, kNumLegs> stance;
+  for (int i = 0; i < kNumLegs; ++i) stance[i] = !swing_.legs[i];
+  const std::array<double, kNumLegs> clearance = MeasuredClearance(kin_, measured_, stance);
+  bool landed = true;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!swing_.legs[i]) continue;
+    // Without a plane (fewer than three feet planted): against the commanded touch-down point.
+    const double above = std::isfinite(clearance[i])
+                             ? clearance[i]
+                             : kin_.leg(i).FootPosition(measured_[i]).z() - Foot(i).z();
+    if (!(above <= config_.touchdown_tolerance_m)) landed = false;
+  }
+  if (landed) return false;
+  if (touchdown_waited_ >= config_.touchdown_timeout_ticks) {
+    ++touchdown_timeout_count_;
+    return false;
+  }
+  return true;
+}
+
 void GaitCore::Step(const MotionCommand& command) {
   joint_ramp_ = false;
   for (int i = 0; i < kNumLegs; ++i) {
     saturated_[i] = 0;
     increment_[i].setZero();
   }
-  // A swing whose touch-down was the last tick's sub-step ends now.
+  // A swing whose touch-down was the last tick's sub-step ends now, unless its feet are
+  // measured still above the ground they were sent to (touch-down confirmation).
+  awaiting_touchdown_ = false;
   if (swing_.active && swing_.k >= swing_.k_max) {
-    if (swing_.kind == SwingKind::kWalk) phase_ = (phase_ + 1) % table_->num_phases();
-    swing_.active = false;
-    for (int i = 0; i < kNumLegs; ++i) {
-      if (swing_.legs[i]) height_[i] = 0;
-      lifted_[i] = false;
+    if (AwaitTouchdown()) {
+      awaiting_touchdown_ = true;
+      ++touchdown_waited_;
+      ++touchdown_wait_count_;
+    } else {
+      if (swing_.kind == SwingKind::kWalk) phase_ = (phase_ + 1) % table_->num_phases();
+      swing_.active = false;
+      touchdown_waited_ = 0;
+      for (int i = 0; i < kNumLegs; ++i) {
+        if (swing_.legs[i]) height_[i] = 0;
+        lifted_[i] = false;
+      }
     }
   }
   const FootArray before = target_;
@@ -400,17 +472,19 @@ void GaitCore::Step(const MotionCommand& command) {
       break;
     case Mode::kStandingUp:
     case Mode::kSittingDown:
-      if (SequenceStep(command)) {
+      if (awaiting_touchdown_) {
+        activity_ = "waiting for the feet to touch down";
+      } else if (SequenceStep(command)) {
         mode_ = mode_ == Mode::kStandingUp ? Mode::kStanding : Mode::kResting;
         activity_ = mode_ == Mode::kStanding ? "" : "resting";
         sequence_.clear();
       }
       break;
     case Mode::kStanding:
-      activity_ = "";
+      activity_ = awaiting_touchdown_ ? "waiting for the feet to touch down" : "";
       ApplyPendingGait();
       BodyStep(command, /*to_neutral=*/false);
-      WalkStep(command, /*allow_start=*/true);
+      if (!awaiting_touchdown_) WalkStep(command, /*allow_start=*/true);
       break;
   }
   RefreshTargets();

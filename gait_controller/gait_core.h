@@ -38,6 +38,15 @@ using JointArray = std::array<JointVector, kNumLegs>;     // radians, per leg [h
 using FootArray = std::array<Eigen::Vector3d, kNumLegs>;  // metres, centre frame
 
 enum class Mode { kResting, kStandingUp, kStanding, kSittingDown };
+
+/// Touch-down confirmation's measure: each foot's height (m) above the ground as the robot
+/// itself measures it, the least-squares plane z = a + b x + c y through the measured feet
+/// (FK of `measured`, centre frame) of the legs marked in `stance`. A tilted or sagging body
+/// cancels out, since both sides come from the same encoders. NaN everywhere when fewer than
+/// three stance feet span a plane.
+std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
+                                               const JointArray& measured,
+                                               const std::array<bool, kNumLegs>& stance);
 const char* ModeName(Mode mode);
 
 /// What the driver asks for in one tick, SI units, centre frame. Non-finite values are
@@ -67,6 +76,13 @@ struct GaitCoreConfig {
   double max_body_rate_rad_s = 0.5;  // clamp of |body_rate| per axis
   double max_yaw_rate_rad_s = 1.0;   // clamp of |yaw_rate| while walking
   double ramp_step_rad = 0.03;       // joint-space ramp to the rest pose, per tick (> 0)
+  /// Touch-down confirmation: a swing ends only when every one of its feet, measured (FK of
+  /// the measured joint angles), is within `touchdown_tolerance_m` of the plane through the
+  /// measured stance feet (MeasuredClearance), or after `touchdown_timeout_ticks` ticks of
+  /// waiting (0: never wait, the paper's fixed timing). Until then the swing's feet count as lifted and the next swing does not
+  /// start; body manipulation goes on. Without a fresh measurement it does not wait.
+  int touchdown_timeout_ticks = 10;
+  double touchdown_tolerance_m = 0.001;
 
   /// Defaults from the description: rate, gait, stand duration, servo step.
   static GaitCoreConfig FromDescription(const RobotDescription& robot);
@@ -89,6 +105,10 @@ class GaitCore {
   /// stride). Returns false and changes nothing when they are invalid.
   bool SetGait(const GaitParams& params);
 
+  /// The measured joint angles for the next Step (touch-down confirmation), or nullptr when
+  /// there is no fresh measurement. The pointer is not kept.
+  void SetMeasured(const JointArray* q);
+
   /// One control tick.
   void Step(const MotionCommand& command);
 
@@ -105,6 +125,10 @@ class GaitCore {
   /// Index of the current (or, when not swinging, the next) phase in the gait table.
   int phase() const { return phase_; }
   int k() const { return swing_.active ? swing_.k : -1; }  // sub-step just done, -1 idle
+  /// This tick the swing's sub-steps were done and it waited for its feet to touch down.
+  bool awaiting_touchdown() const { return awaiting_touchdown_; }
+  int64_t touchdown_wait_count() const { return touchdown_wait_count_; }  // ticks waited
+  int64_t touchdown_timeout_count() const { return touchdown_timeout_count_; }  // gave up
   const GaitTable& table() const { return *table_; }
   const GaitParams& gait() const { return gait_; }
   /// The gait in force after the next swing boundary (the pending change, else gait()).
@@ -148,6 +172,7 @@ class GaitCore {
   void TrackTargets();
   void StartSequence(Mode mode, std::vector<Action> actions);
   void RefreshTargets();
+  bool AwaitTouchdown();  // at the end of a swing: wait one more tick for its feet?
 
   RobotKinematics kin_;
   GaitCoreConfig config_;
@@ -168,6 +193,12 @@ class GaitCore {
   bool gait_pending_ = false;
   double lift_mag_ = 0;
   bool joint_ramp_ = false;  // this tick the joints were set directly (no IK)
+
+  bool have_measured_ = false;
+  JointArray measured_{};
+  bool awaiting_touchdown_ = false;
+  int touchdown_waited_ = 0;  // ticks waited at the end of the current swing
+  int64_t touchdown_wait_count_ = 0, touchdown_timeout_count_ = 0;
 
   std::vector<Action> sequence_;
   size_t action_ = 0;

@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
       "time, "
       "e-stop, validation with reject counters. See gait_controller/README.md."};
   std::string lcm_url, config = DefaultConfigPath(), ik_mode = "closed";
-  double rate = 0, deadman_s = 0.5, startup_s = 0.5;
+  double rate = 0, deadman_s = 0.5, startup_s = 0.5, touchdown_timeout_s = 0.2,
+         touchdown_tolerance_m = 0.001;
   bool lockstep = false, auto_stand = false;
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default or $LCM_DEFAULT_URL)");
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
@@ -125,6 +126,15 @@ int main(int argc, char** argv) {
                  "closed (default: each tick corrects target - FK) or open (the paper's Eq. 2)")
       ->check(CLI::IsMember({"closed", "open"}))
       ->capture_default_str();
+  app.add_option("--touchdown-timeout", touchdown_timeout_s,
+                 "seconds a swing may wait at its end for its feet, measured, to reach the "
+                 "ground they were sent to (0: never wait, the paper's fixed timing)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app.add_option("--touchdown-tolerance", touchdown_tolerance_m,
+                 "metres a measured foot may still be above its commanded touch-down point")
+      ->check(CLI::Range(1e-5, 0.05))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   std::unique_ptr<lcm::LCM> lcm;
@@ -136,6 +146,7 @@ int main(int argc, char** argv) {
     cfg.SetTimeouts(deadman_s, startup_s);
     cfg.auto_stand = auto_stand;
     cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
+    cfg.SetTouchdown(touchdown_timeout_s, touchdown_tolerance_m);
     controller = std::make_unique<gait::Controller>(robot, cfg);
     lcm.reset(bus::OpenLcm(lcm_url));
   } catch (const ConfigError& e) {

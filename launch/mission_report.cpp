@@ -56,8 +56,13 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
 }
 
 void MissionReporter::OnStatus(const gait_status_t& s) {
+  if (have_status_ && status_.walking && s.phase != status_.phase &&
+      s.gait_name == status_.gait_name)
+    ++report_.walking_swings;
   status_ = s;
   have_status_ = true;
+  report_.touchdown_wait_ticks = s.touchdown_wait_count;
+  report_.touchdown_timeouts = s.touchdown_timeout_count;
   report_.rejects.clear();
   for (int i = 0; i < s.num_rejects; ++i) report_.rejects[s.reject_reason[i]] = s.reject_count[i];
   report_.deadman_ticks += s.deadman;
@@ -78,7 +83,9 @@ std::string FormatReport(const MissionReport& r) {
   for (auto& [k, v] : r.rejects) rejected += v;
   os << "mission: " << r.duration_s << " s of sim time\n"
      << "  distance (start to end)   " << r.distance_m << " m   (path " << r.path_length_m << " m)\n"
-     << "  walking                   " << r.walking_time_s << " s at " << r.walking_speed_m_s << " m/s\n"
+     << "  walking                   " << r.walking_time_s << " s at " << r.walking_speed_m_s << " m/s, "
+     << r.walking_swings << " swings, " << r.touchdown_wait_ticks << " ticks waiting for touch-down ("
+     << r.touchdown_timeouts << " timed out)\n"
      << "  heading change            " << r.heading_change_rad << " rad\n"
      << "  max tilt                  " << r.max_tilt_rad << " rad\n";
   if (r.pose_samples > 0) {
@@ -102,6 +109,9 @@ std::string ReportJson(const MissionReport& r) {
                       {"path_length_m", r.path_length_m},
                       {"walking_time_s", r.walking_time_s},
                       {"walking_speed_m_s", r.walking_speed_m_s},
+                      {"walking_swings", r.walking_swings},
+                      {"touchdown_wait_ticks", r.touchdown_wait_ticks},
+                      {"touchdown_timeouts", r.touchdown_timeouts},
                       {"heading_change_rad", r.heading_change_rad},
                       {"max_tilt_rad", r.max_tilt_rad},
                       {"pose_samples", r.pose_samples},

@@ -30,6 +30,9 @@ struct MissionReport {
   std::map<std::string, int64_t> rejects;  // from the last gait status
   int64_t deadman_ticks = 0;
   int64_t estop_ticks = 0;
+  int64_t walking_swings = 0;        // walking swings completed (phase changes while walking)
+  int64_t touchdown_wait_ticks = 0;  // from the last gait status: ticks waited for touch-down
+  int64_t touchdown_timeouts = 0;    // swings that ended without their feet measured down
 };
 
 class MissionReporter {

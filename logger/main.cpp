@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -145,6 +146,7 @@ int Main(int argc, char** argv) {
   bool auto_stand = false;
   double deadman_s = 0.5;
   double startup_window_s = 0.5;
+  double touchdown_timeout_s = 0.2, touchdown_tolerance_m = 0.001;
   CLI::App* replay = app.add_subcommand(
       "replay",
       "Recompute every HEXAPOD_JOINT_CMD of LOG with the gait controller core, fed the logged "
@@ -174,6 +176,14 @@ int Main(int argc, char** argv) {
   replay->add_option("--startup-window", startup_window_s, "Start-up window of the recorded run, s")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  replay->add_option("--touchdown-timeout", touchdown_timeout_s,
+                     "Touch-down timeout of the recorded run, s (0: it did not wait)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  replay->add_option("--touchdown-tolerance", touchdown_tolerance_m,
+                     "Touch-down tolerance of the recorded run, m")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -226,6 +236,7 @@ int Main(int argc, char** argv) {
     if (ik_mode == "open") cfg.core.ik_mode = gait::IkMode::kOpenLoop;
     cfg.auto_stand = auto_stand;
     cfg.SetTimeouts(deadman_s, startup_window_s);
+    cfg.SetTouchdown(touchdown_timeout_s, touchdown_tolerance_m);
     const auto start = std::chrono::steady_clock::now();
     const ReplayResult result = Replay(replay_log, robot, cfg, replay_options);
     const double cpu_s =

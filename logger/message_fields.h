@@ -41,6 +41,7 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("k_max", m.k_max);
   v.Bool("walking", m.walking);
   v.Bool("lifted", m.lifted);
+  v.Bool("awaiting_touchdown", m.awaiting_touchdown);
   v.Field("foot_position", m.foot_position);
   v.Field("foot_error_m", m.foot_error_m);
   v.Field("body_offset", m.body_offset);
@@ -48,6 +49,8 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("foot_height_m", m.foot_height_m);
   v.Bool("saturated", m.saturated);
   v.Field("saturation_count", m.saturation_count);
+  v.Field("touchdown_wait_count", m.touchdown_wait_count);
+  v.Field("touchdown_timeout_count", m.touchdown_timeout_count);
   v.Bool("deadman", m.deadman);
   v.Bool("estop", m.estop);
   v.Field("active_sender", m.active_sender);

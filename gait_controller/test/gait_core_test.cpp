@@ -430,5 +430,198 @@ TEST(GaitCoreTest, FootHeightsAreFigureFour) {
   }
 }
 
+// --- Touch-down confirmation (issue 5: the pair that landed is on the ground before the next
+// pair lifts). The "servo" here is a first-order lag of time constant tau behind the command,
+// sampled once per tick, as the simulator's XL430 model does with tau = 1 / position_gain.
+JointArray Lagged(const JointArray& measured, const JointArray& commanded, double alpha) {
+  JointArray out;
+  for (int i = 0; i < kNumLegs; ++i) out[i] = measured[i] + alpha * (commanded[i] - measured[i]);
+  return out;
+}
+
+// The highest swing foot above the measured stance plane.
+double WorstClearance(const GaitCore& g, const JointArray& measured,
+                      const std::array<bool, kNumLegs>& swing) {
+  std::array<bool, kNumLegs> stance;
+  for (int i = 0; i < kNumLegs; ++i) stance[i] = !swing[i];
+  const auto clearance = MeasuredClearance(g.kinematics(), measured, stance);
+  double worst = -1;
+  for (int i = 0; i < kNumLegs; ++i)
+    if (swing[i]) worst = std::max(worst, clearance[i]);
+  return worst;
+}
+
+TEST(GaitCoreTest, MeasuredClearanceIsTheHeightAboveTheStancePlane) {
+  // Feet on a plane tilted by 0.1 rad about x and 0.05 about y, lowered 3 cm (a tilted,
+  // sagging body sees the ground so): the planted feet read 0, a foot 4 mm up reads 4 mm
+  // (measured along the centre frame's z, so cos-scaled by the tilt), and three feet suffice.
+  const RobotKinematics kin(Robot());
+  const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()))
+                                   .toRotationMatrix();
+  const Eigen::Vector3d n = tilt * Eigen::Vector3d::UnitZ();
+  JointArray q;
+  for (int i = 0; i < kNumLegs; ++i) {
+    Eigen::Vector3d foot = kin.leg(i).FootPosition(JointVector(0, 0.35, -0.35));
+    foot.z() = 0;
+    foot = tilt * foot + Eigen::Vector3d(0, 0, -0.14);  // on the tilted ground plane
+    if (i == 2) foot += 0.004 * n;
+    const auto ik = kin.leg(i).InverseKinematics(foot);
+    ASSERT_TRUE(ik.reachable) << i;
+    q[i] = ik.q;
+  }
+  std::array<bool, kNumLegs> stance{true, true, false, true, false, true};
+  auto c = MeasuredClearance(kin, q, stance);
+  for (int i : {0, 1, 3, 5}) EXPECT_NEAR(c[i], 0, 1e-9) << i;
+  EXPECT_NEAR(c[4], 0, 1e-9);
+  EXPECT_NEAR(c[2], 0.004 / n.z(), 1e-9);
+  stance = {true, false, false, true, false, true};
+  EXPECT_NEAR(MeasuredClearance(kin, q, stance)[2], 0.004 / n.z(), 1e-9);
+  stance = {true, false, false, true, false, false};
+  EXPECT_TRUE(std::isnan(MeasuredClearance(kin, q, stance)[2]));
+}
+
+TEST(GaitCoreTest, SwingWaitsForItsFeetToBeMeasuredDown) {
+  GaitCoreConfig cfg = Config();
+  GaitCore g = Standing(cfg);
+  MotionCommand c;
+  c.walk_m = Eigen::Vector2d(0.04, 0);
+  const double alpha = 1 - std::exp(-(1.0 / 50) / 0.05);  // tau = 50 ms at 50 Hz
+  JointArray measured = g.joints();
+  int waits_seen = 0;
+  for (int t = 0; t < 200; ++t) {
+    g.SetMeasured(&measured);
+    const int phase_before = g.phase();
+    const bool was_at_end = g.swinging() && g.k() == cfg.gait.k_max;
+    std::array<bool, kNumLegs> legs{};
+    for (int i = 0; i < kNumLegs; ++i) legs[i] = g.lifted(i);
+    const double worst = WorstClearance(g, measured, legs);  // as measured before this tick
+    const FootArray before = g.targets();
+    g.Step(c);
+    if (was_at_end) {
+      if (worst > cfg.touchdown_tolerance_m) {
+        // Not down yet: the same swing goes on waiting, the same feet count as lifted, nobody
+        // else lifts, the stance does not push.
+        ++waits_seen;
+        EXPECT_TRUE(g.awaiting_touchdown()) << t;
+        EXPECT_EQ(g.phase(), phase_before) << t;
+        EXPECT_EQ(g.k(), cfg.gait.k_max) << t;
+        for (int i = 0; i < kNumLegs; ++i) {
+          EXPECT_EQ(g.lifted(i), legs[i]) << t;
+          EXPECT_EQ((g.targets()[i] - before[i]).norm(), 0) << t;
+        }
+      } else {
+        EXPECT_FALSE(g.awaiting_touchdown()) << t;
+        EXPECT_NE(g.phase(), phase_before) << t;  // the next pair is under way
+        EXPECT_EQ(g.k(), 0) << t;
+      }
+    }
+    measured = Lagged(measured, g.joints(), alpha);
+  }
+  // A 50 ms lag leaves a landing foot millimetres up for several ticks at every touch-down.
+  EXPECT_GT(waits_seen, 10);
+  EXPECT_EQ(g.touchdown_wait_count(), waits_seen);
+  EXPECT_EQ(g.touchdown_timeout_count(), 0);
+}
+
+TEST(GaitCoreTest, TouchdownWaitEndsAtTheTimeout) {
+  GaitCoreConfig cfg = Config();
+  cfg.touchdown_timeout_ticks = 4;
+  GaitCore g = Standing(cfg);
+  MotionCommand c;
+  c.walk_m = Eigen::Vector2d(0.04, 0);
+  JointArray stuck = g.joints();  // measured: the pose before lift-off, lifted 2 cm
+  for (int t = 0; t <= cfg.gait.k_max; ++t) g.Step(c);
+  for (int i = 0; i < kNumLegs; ++i)
+    if (g.lifted(i))
+      stuck[i] = g.kinematics().leg(i).InverseKinematics(g.Foot(i) + Eigen::Vector3d(0, 0, 0.02)).q;
+  for (int wait = 1; wait <= 4; ++wait) {
+    g.SetMeasured(&stuck);
+    g.Step(c);
+    EXPECT_TRUE(g.awaiting_touchdown()) << wait;
+  }
+  g.SetMeasured(&stuck);
+  g.Step(c);
+  EXPECT_FALSE(g.awaiting_touchdown());
+  EXPECT_EQ(g.k(), 0);
+  EXPECT_EQ(g.touchdown_wait_count(), 4);
+  EXPECT_EQ(g.touchdown_timeout_count(), 1);
+}
+
+TEST(GaitCoreTest, WithoutAMeasurementOrWithTheWaitOffTheTimingIsThePapers) {
+  GaitCoreConfig off = Config();
+  off.touchdown_timeout_ticks = 0;
+  GaitCore plain = Standing(Config()), disabled = Standing(off), unmeasured = Standing(Config());
+  MotionCommand c;
+  c.walk_m = Eigen::Vector2d(0.03, 0.01);
+  c.body_rate = Eigen::Vector3d(0, 0.1, 0);
+  JointArray far = plain.joints();
+  for (auto& q : far) q = JointVector(0.3, 1.0, -1.0);  // "measured" nowhere near the command
+  for (int t = 0; t < 100; ++t) {
+    plain.Step(c);
+    disabled.SetMeasured(&far);
+    disabled.Step(c);
+    unmeasured.SetMeasured(nullptr);
+    unmeasured.Step(c);
+    ASSERT_EQ(disabled.joints(), plain.joints()) << t;
+    ASSERT_EQ(unmeasured.joints(), plain.joints()) << t;
+  }
+  EXPECT_EQ(disabled.touchdown_wait_count(), 0);
+}
+
+TEST(GaitCoreTest, BodyManipulationGoesOnDuringATouchdownWait) {
+  GaitCoreConfig cfg = Config();
+  GaitCore g = Standing(cfg);
+  MotionCommand c;
+  c.walk_m = Eigen::Vector2d(0.04, 0);
+  for (int t = 0; t <= cfg.gait.k_max; ++t) g.Step(c);
+  JointArray up = g.joints();
+  for (int i = 0; i < kNumLegs; ++i)
+    if (g.lifted(i))
+      up[i] = g.kinematics().leg(i).InverseKinematics(g.Foot(i) + Eigen::Vector3d(0, 0, 0.005)).q;
+  c.body_velocity = Eigen::Vector3d(0, 0, 0.02);
+  const double z0 = g.body_offset()[2];
+  g.SetMeasured(&up);
+  g.Step(c);
+  ASSERT_TRUE(g.awaiting_touchdown());
+  EXPECT_NEAR(g.body_offset()[2] - z0, 0.02 / cfg.control_rate_hz, 1e-15);
+}
+
+RC_GTEST_PROP(GaitCoreProp, LaggingServosNeverLeaveFewerThanTheStanceOnTheGround, ()) {
+  // Whatever the lag (up to 100 ms) and the walk, each swing ends only with its feet measured
+  // within the tolerance of the ground or at the timeout; exactly the table's legs are lifted
+  // at every tick; the joints move at most the servo's one-tick travel; all finite.
+  const std::string gait = *rc::gen::element<std::string>("pair", "tripod", "wave");
+  GaitCoreConfig cfg = Config(gait, *rc::gen::inRange(3, 15));
+  GaitCore g = Standing(cfg);
+  const double tau = *Uniform(0.0, 0.1);
+  const double alpha = tau == 0 ? 1.0 : 1 - std::exp(-(1.0 / cfg.control_rate_hz) / tau);
+  const int expected = gait == "pair" ? 2 : gait == "tripod" ? 3 : 1;
+  MotionCommand c;
+  c.walk_m = *WalkVector(cfg.gait.stride_m);
+  c.yaw_rate = *Uniform(-0.3, 0.3);
+  JointArray measured = g.joints(), prev = g.joints();
+  for (int t = 0; t < 300; ++t) {
+    const bool at_end = g.swinging() && g.k() == g.gait().k_max;
+    std::array<bool, kNumLegs> legs{};
+    for (int i = 0; i < kNumLegs; ++i) legs[i] = g.lifted(i);
+    const double worst = WorstClearance(g, measured, legs);
+    const int64_t timeouts = g.touchdown_timeout_count();
+    g.SetMeasured(&measured);
+    g.Step(c);
+    if (at_end && !g.awaiting_touchdown())  // the swing ended: landed, or it timed out
+      RC_ASSERT(worst <= cfg.touchdown_tolerance_m || g.touchdown_timeout_count() == timeouts + 1);
+    if (at_end && g.awaiting_touchdown()) RC_ASSERT(worst > cfg.touchdown_tolerance_m);
+    RC_ASSERT(g.num_lifted() == expected);
+    for (int i = 0; i < kNumLegs; ++i) {
+      RC_ASSERT(g.joints()[i].allFinite());
+      RC_ASSERT((g.joints()[i] - prev[i]).cwiseAbs().maxCoeff() <=
+                cfg.ik.max_joint_step_rad + 1e-12);
+    }
+    prev = g.joints();
+    measured = Lagged(measured, g.joints(), alpha);
+  }
+}
+
 }  // namespace
 }  // namespace hexapod::gait

@@ -61,5 +61,29 @@ TEST(MissionReportTest, CountsMissingTicks) {
   EXPECT_EQ(r.Report().tick_gaps, 2);
 }
 
+TEST(MissionReportTest, CountsWalkingSwingsAndTouchdownWaits) {
+  MissionReporter r;
+  gait_status_t s{};
+  s.mode = gait_status_t::MODE_STANDING;
+  s.gait_name = "pair";
+  // Phases 0, 0 (waiting), 1, 2, 0 while walking; then a stop and a phase change that is a
+  // re-placement (not walking): 3 walking swings completed.
+  for (int32_t phase : {0, 0, 1, 2, 0}) {
+    s.walking = true;
+    s.phase = phase;
+    r.OnStatus(s);
+  }
+  s.walking = false;
+  r.OnStatus(s);
+  s.phase = 1;
+  s.touchdown_wait_count = 17;
+  s.touchdown_timeout_count = 1;
+  r.OnStatus(s);
+  EXPECT_EQ(r.Report().walking_swings, 3);
+  EXPECT_EQ(r.Report().touchdown_wait_ticks, 17);
+  EXPECT_EQ(r.Report().touchdown_timeouts, 1);
+  EXPECT_NE(ReportJson(r.Report()).find("\"walking_swings\": 3"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hexapod::launch

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Tests `hexapod-log replay` as a command on the golden logs: exit 0 and the speed-up line
 # for each; a changed gait parameter (a copy of the config) exits 1 with the first
-# divergence; --write writes a log that replays; bad flags fail.
+# divergence, so does the touch-down wait turned off; --write writes a log that replays; bad
+# flags fail.
 set -euo pipefail
 bin=${HEXAPOD_BIN:?}
 src=${HEXAPOD_SOURCE_DIR:?}
@@ -31,6 +32,16 @@ grep -qE "first divergence: tick [0-9]+: position_[0-9]+ \(leg [1-6] (hip|knee|a
   --write "$work/rewritten.lcmlog" >/dev/null || true
 "$bin/hexapod-log" --config "$work/changed.toml" replay "$work/rewritten.lcmlog" >/dev/null ||
   fail "the rewritten log does not replay with the config it was written with"
+
+# The golden walk waited for touch-downs: replayed as if the controller had not (the paper's
+# fixed timing), it diverges at the first wait; with the recorded settings it does not.
+set +e
+out=$("$bin/hexapod-log" replay "$src/tests/data/walk_straight.lcmlog" --touchdown-timeout 0)
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "touch-down wait off: exit $rc, expected 1: $out"
+"$bin/hexapod-log" replay "$src/tests/data/walk_straight.lcmlog" --touchdown-timeout 0.2 \
+  --touchdown-tolerance 0.001 >/dev/null || fail "explicit default touch-down settings diverge"
 
 if "$bin/hexapod-log" replay "$src/tests/data/turn.lcmlog" --tolerance -1 2>/dev/null; then
   fail "negative tolerance accepted"

@@ -19,6 +19,7 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
+#include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
@@ -199,12 +200,16 @@ TEST(SimLockstepTest, FreeRunningAtFullSpeedStopsAfterTheDuration) {
 
 // The real pair: hexapod-gait --lockstep answers hexapod-sim --lockstep, and this test plays
 // teleop (one command per simulator tick, as teleop --sim-clock does): stand, then walk
-// forward with V = 0.04 m. The body must travel 1.5 V per gait cycle (within 15%: which tick a
-// teleop message reaches the controller in is up to the bus), with no lockstep timeouts.
+// forward with V = 0.04 m for 10 gait cycles (30 swings, counted on HEXAPOD_GAIT_STATUS: a
+// swing lasts k_max + 1 ticks plus its touch-down wait). The body must travel 1.5 V per gait
+// cycle (within 15%: which tick a teleop message reaches the controller in is up to the bus),
+// with no lockstep timeouts.
 struct Pilot {
   lcm::LCM* lcm = nullptr;
   int64_t seq = 0;
-  int64_t walk_from = 10, walk_until = 10 + 330;  // ticks: 10 cycles of 33 ticks
+  int64_t walk_from = 10;
+  int swings = 0, target_swings = 30;
+  int32_t last_phase = -1;
   int64_t last_tick = -1;
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     hexapod::joint_state_t s;
@@ -216,9 +221,15 @@ struct Pilot {
     t.utime = s.utime;
     t.seq = ++seq;
     t.sender = "sim-lockstep-test";
-    t.walk_m[0] = (s.tick >= walk_from && s.tick < walk_until) ? 0.04 : 0.0;
+    t.walk_m[0] = (s.tick >= walk_from && swings < target_swings) ? 0.04 : 0.0;
     t.mode_request = hexapod::teleop_cmd_t::MODE_NONE;
     lcm->publish(hexapod::channels::kTeleop, &t);
+  }
+  void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    hexapod::gait_status_t g;
+    if (hexapod::bus::SafeDecode(rbuf, &g) != hexapod::bus::DecodeStatus::kOk) return;
+    if (last_phase >= 0 && g.phase != last_phase) ++swings;  // a swing ended
+    last_phase = g.phase;
   }
 };
 
@@ -227,11 +238,12 @@ TEST(SimLockstepTest, WalksWithTheRealGaitControllerInLockstep) {
   Pilot pilot;
   pilot.lcm = lcm.get();
   lcm->subscribe(hexapod::channels::kJointState, &Pilot::OnState, &pilot);
+  lcm->subscribe(hexapod::channels::kGaitStatus, &Pilot::OnStatus, &pilot);
   Process gait({std::string(HEXAPOD_BIN_DIR) + "/hexapod-gait", "--lcm-url", kUrl, "--lockstep"});
   // Let the controller subscribe before the simulator publishes its first state.
   for (int i = 0; i < 30; ++i) hexapod::bus::HandleFor(*lcm, 10);
   const std::string summary = TempPath("gait");
-  Process sim({Bin(), "--lcm-url", kUrl, "--quiet", "--lockstep", "--duration", "7.8", "--summary",
+  Process sim({Bin(), "--lcm-url", kUrl, "--quiet", "--lockstep", "--duration", "12", "--summary",
                summary});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (sim.Running() && std::chrono::steady_clock::now() < deadline)
@@ -239,16 +251,20 @@ TEST(SimLockstepTest, WalksWithTheRealGaitControllerInLockstep) {
   ASSERT_EQ(sim.Wait(), 0);
   const nlohmann::json s = ReadJson(summary);
   const double dx = s["displacement_m"][0].get<double>(), dy = s["displacement_m"][1].get<double>();
-  const double expected = 10 * 1.5 * 0.04;
+  // The neutral command may reach the controller a tick after the 30th swing ended, in time
+  // for one more swing to have begun: each swing is a third of a cycle.
+  const double expected = pilot.swings / 3.0 * 1.5 * 0.04;
   std::printf(
-      "lockstep with hexapod-gait: displacement %.4f %.4f m (expected %.4f), timeouts %d, stale "
-      "%d\n",
-      dx, dy, expected, s["commands"]["lockstep_timeouts"].get<int>(),
+      "lockstep with hexapod-gait: %d swings, displacement %.4f %.4f m (expected %.4f), timeouts "
+      "%d, stale %d\n",
+      pilot.swings, dx, dy, expected, s["commands"]["lockstep_timeouts"].get<int>(),
       s["commands"]["stale"].get<int>());
+  EXPECT_GE(pilot.swings, pilot.target_swings);  // all walked, and stopped
+  EXPECT_LE(pilot.swings, pilot.target_swings + 1);
   EXPECT_NEAR(dx, expected, 0.15 * expected);
   EXPECT_LT(std::abs(dy), 0.05 * expected);
   EXPECT_EQ(s["commands"]["lockstep_timeouts"], 0);
-  EXPECT_EQ(s["commands"]["applied"], 390);
+  EXPECT_EQ(s["commands"]["applied"], 600);
   EXPECT_EQ(s["commands"]["rejected_non_finite"], 0);
 }
 

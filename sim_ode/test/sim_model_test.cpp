@@ -155,8 +155,8 @@ TEST(SimModelTest, PositiveAnglesTurnTheWayTableISays) {
 TEST(SimModelTest, StandingHeightPutsFeetOnTheGround) {
   const JointArray home = UniformPose(Robot().home_rad);
   const double h = StandingHeight(Robot(), home);
-  // config/tigerbug.toml: feet 0.1143 m below the centre, foot radius 0.012 m.
-  EXPECT_NEAR(h, 0.1143 + 0.012, 2e-4);
+  // config/tigerbug.toml: feet 0.1143 m below the centre, foot radius 0.020 m.
+  EXPECT_NEAR(h, 0.1143 + 0.020, 2e-4);
   Pose p;
   p.position.z() = h;
   OdeModel model(Robot(), SimConfig{}, p, home);
@@ -199,6 +199,55 @@ TEST(SimModelTest, TwoModelsCoexist) {
   }
   a->Step(0.001);
   EXPECT_TRUE(a->BodyPose().position.allFinite());
+}
+
+TEST(SimModelTest, TheFootIsTheLowestPointOverTheWalkingWorkspace) {
+  // The foot sphere must be what touches the ground. The foot segment L6 is perpendicular to
+  // the tibia, so when the foot comes in towards the body the tibia leans and the bend (the
+  // tibia capsule's lower end) drops below the foot centre; it stays above the sphere's
+  // underside while tibia.radius + L6 sin(lean) < foot_radius. Checked over every foot
+  // position walking asks for (the home stance + up to one stride in any horizontal
+  // direction: a stance that has not been re-centred after direction changes), the body
+  // raised or lowered to its limits, and tilted to its roll and pitch limits, in the world.
+  // With the first description's 12 mm foot this failed by 6 mm (the tibia of leg 4 landed
+  // on the ground in forward walking, walking_test).
+  const RobotDescription& r = Robot();
+  const RobotKinematics kin(r);
+  double worst = 1;
+  int poses = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Eigen::Vector3d home =
+        kin.leg(leg).FootPosition(JointVector(r.home_rad[0], r.home_rad[1], r.home_rad[2]));
+    for (double dz : {-r.body_limit_translation_m[2], 0.0, r.body_limit_translation_m[2]}) {
+      for (int a = 0; a < 48; ++a) {
+        for (double f : {0.25, 0.5, 0.75, 1.0}) {
+          const double d = f * r.gait.stride_m, ang = 2 * M_PI * a / 48;
+          const Eigen::Vector3d foot =
+              home + Eigen::Vector3d(d * std::cos(ang), d * std::sin(ang), dz);
+          const auto ik = kin.leg(leg).InverseKinematics(foot);
+          ASSERT_TRUE(ik.reachable) << "leg " << leg + 1 << " foot " << foot.transpose();
+          const internal::LegGeometry g = internal::ComputeLegGeometry(r, leg, ik.q);
+          const double rl = r.body_limit_rotation_rad[0], pl = r.body_limit_rotation_rad[1];
+          for (double roll : {-rl, 0.0, rl}) {
+            for (double pitch : {-pl, 0.0, pl}) {
+              const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                                               .toRotationMatrix();
+              const double sole = (tilt * g.foot).z() - r.foot_radius_m;
+              const double link =
+                  std::min((tilt * g.anchor[2]).z(), (tilt * g.bend).z()) - r.tibia.radius_m;
+              worst = std::min(worst, link - sole);
+              ++poses;
+              EXPECT_GT(link, sole + 1e-3) << "leg " << leg + 1 << " foot " << foot.transpose()
+                                           << " roll " << roll << " pitch " << pitch;
+            }
+          }
+        }
+      }
+    }
+  }
+  std::printf("%d poses: the tibia and foot segment clear the sole by %.2f mm or more\n", poses,
+              1e3 * worst);
 }
 
 }  // namespace

@@ -377,14 +377,19 @@ TEST_P(BodyManipulationTest, FeetStayPlantedAndTheBodyMovesAsCommanded) {
   EXPECT_LT(worst_slip, 5e-3) << move.name;
 
   // The body's move, in the start body frame: within 10% of the command (and 1 mm / 0.01 rad
-  // absolute for the components that were not commanded).
+  // absolute for the components that were not commanded). Translations get the rolling of the
+  // ball feet on top: the IK keeps the foot *centres* fixed, but a body rotation by theta
+  // turns every tibia by theta, and a foot of radius r that does not slide rolls its centre
+  // r * theta along the ground (4 mm for 0.2 rad and the 20 mm foot); the body goes with it.
   const Pose body1 = sim.observation().truth.body;
   const Eigen::Vector3d dp = body0.orientation.conjugate() * (body1.position - body0.position);
   const Eigen::Matrix3d dr = (body0.orientation.conjugate() * body1.orientation).toRotationMatrix();
   const Eigen::Vector3d rpy(std::atan2(dr(2, 1), dr(2, 2)), -std::asin(dr(2, 0)),
                             std::atan2(dr(1, 0), dr(0, 0)));
+  const double rolling = Robot().foot_radius_m * move.rpy.head<2>().norm();
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(dp[i], move.translation[i], std::max(1e-3, 0.1 * std::abs(move.translation[i])))
+    EXPECT_NEAR(dp[i], move.translation[i],
+                std::max(1e-3, 0.1 * std::abs(move.translation[i])) + (i < 2 ? rolling : 0.0))
         << move.name << " translation " << i;
     EXPECT_NEAR(rpy[i], move.rpy[i], std::max(0.01, 0.1 * std::abs(move.rpy[i])))
         << move.name << " rotation " << i;

@@ -5,7 +5,10 @@
 //
 // Issue 5: 20 pair-gait cycles with V = 0.04 m move the body 1.5 V per cycle within 15%, also
 // sideways and diagonally; exactly the lifted pair is out of contact; turning with a yaw rate
-// changes the heading in the commanded sense.
+// changes the heading in the commanded sense. "Lifted" is the controller's swing, which ends
+// when its feet are measured down (touch-down confirmation, gait_controller/gait_core.h):
+// during that wait the landing feet may touch; at every other tick a swing foot touching, a
+// stance foot more than 1 mm up, or a link on the ground is counted and fails the test.
 
 #include <gtest/gtest.h>
 
@@ -96,6 +99,7 @@ struct WalkResult {
   int64_t not_exactly_lifted = 0;  // ticks at which the feet off the ground != the lifted pair
   std::array<int, 32> landing_late_by_k{};  // landing_in_air per sub-step k of the next swing
   double max_tilt = 0;
+  int64_t non_foot_contact_steps = 0;  // physics steps in which a link or the body touched
 };
 
 // Stands (measured home pose, arms with a neutral command), walks for `cycles` gait cycles
@@ -142,8 +146,8 @@ WalkResult Walk(double vx, double vy, double yaw_rate, int cycles) {
       const double clearance = o.truth.foot_position[leg].z() - Robot().foot_radius_m;
       const bool lifted = st.lifted[leg], touching = o.truth.foot_contact[leg];
       const bool in_air = !touching && clearance > kAirborneM;
-      if (lifted ? !in_air : in_air) exact = false;
-      if (lifted && touching) ++r.lifted_touching;
+      if (lifted ? (!in_air && !st.awaiting_touchdown) : in_air) exact = false;
+      if (lifted && touching && !st.awaiting_touchdown) ++r.lifted_touching;
       if (!lifted && in_air && !previous_swing[leg]) ++r.stance_in_air;
       if (!lifted && in_air && previous_swing[leg]) {
         ++r.landing_in_air;
@@ -162,6 +166,7 @@ WalkResult Walk(double vx, double vy, double yaw_rate, int cycles) {
   const Pose end = rig.sim().observation().truth.body;
   r.displacement = (start.orientation.conjugate() * (end.position - start.position)).head<2>();
   r.max_tilt = rig.sim().statistics().max_tilt_rad;
+  r.non_foot_contact_steps = rig.sim().statistics().non_foot_contact_steps;
   for (int leg = 0; leg < kNumLegs; ++leg)
     EXPECT_TRUE(rig.sim().observation().truth.foot_contact[leg]) << leg + 1;
   return r;
@@ -195,10 +200,14 @@ void ExpectWalk(const char* name, double vx, double vy) {
   // Straight means straight: less than 0.1 rad (6 degrees) of heading change over 1.2 m.
   EXPECT_LT(std::abs(r.heading_change), 0.1) << name;
   EXPECT_LT(r.max_tilt, 0.05) << name;
-  // The lifted pair is in the air for its whole swing, and the feet that are neither lifted
-  // nor just landing never leave the ground.
+  // Issue 5: exactly the lifted pair is out of contact. At every walking tick the feet of the
+  // swing are off the ground (from the end of their lift-off tick until their touch-down is
+  // confirmed) and every other foot is on it; only the feet touch the ground.
+  EXPECT_EQ(r.not_exactly_lifted, 0) << name;
   EXPECT_EQ(r.lifted_touching, 0) << name;
   EXPECT_EQ(r.stance_in_air, 0) << name;
+  EXPECT_EQ(r.landing_in_air, 0) << name;
+  EXPECT_EQ(r.non_foot_contact_steps, 0) << name;
 }
 
 TEST(WalkingTest, ForwardTwentyCycles) { ExpectWalk("forward", 0.04, 0.0); }
@@ -208,19 +217,6 @@ TEST(WalkingTest, SidewaysTwentyCycles) { ExpectWalk("sideways", 0.0, 0.04); }
 TEST(WalkingTest, DiagonalTwentyCycles) {
   const double v = 0.04 / std::sqrt(2.0);
   ExpectWalk("diagonal", v, -v);  // forward and to the right
-}
-
-// The issue's strict form: at every walking tick exactly the lifted pair is off the ground.
-// It does not hold with the description's servo model (position_gain 20/s, a 50 ms lag,
-// about what an XL430 at its default position P gain does): the pair that touched down at the
-// end of one swing is still a few millimetres up during the first sub-steps of the next, so
-// for those ticks four feet are in the air. Kept (disabled) to measure it:
-//   build/tests/walking_test --gtest_also_run_disabled_tests --gtest_filter=*Exactly*
-TEST(WalkingTest, DISABLED_ExactlyTheLiftedPairIsOffTheGround) {
-  const WalkResult r = Walk(0.04, 0.0, 0.0, 20);
-  PrintContact("forward", r);
-  EXPECT_EQ(r.not_exactly_lifted, 0);
-  EXPECT_EQ(r.landing_in_air, 0);
 }
 
 TEST(WalkingTest, TurningChangesTheHeadingInTheCommandedSense) {
@@ -237,8 +233,9 @@ TEST(WalkingTest, TurningChangesTheHeadingInTheCommandedSense) {
     EXPECT_GT(r.heading_change * rate, 0.0) << "yaw rate " << rate;
     EXPECT_NEAR(r.heading_change, expected, 0.15 * std::abs(expected)) << "yaw rate " << rate;
     EXPECT_LT(r.displacement.norm(), 0.02) << "turning on the spot";
-    EXPECT_EQ(r.lifted_touching, 0);
-    EXPECT_EQ(r.stance_in_air, 0);
+    EXPECT_EQ(r.not_exactly_lifted, 0);
+    EXPECT_EQ(r.landing_in_air, 0);
+    EXPECT_EQ(r.non_foot_contact_steps, 0);
   }
 }
 

@@ -57,8 +57,8 @@ TEST(GroundedBodyPoseTest, HomePoseStandsAtTheConfiguredHeight) {
   const joint_state_t m = Home(joint_state_t::SOURCE_SIM);
   const Eigen::Isometry3d body =
       GroundedBodyPose(Kin(), m.position, Eigen::Quaterniond::Identity());
-  // config/tigerbug.toml: feet 0.1143 m below the centre, foot radius 0.012 m -> 0.126 m.
-  EXPECT_NEAR(body.translation().z(), 0.1143 + 0.012, 1e-3);
+  // config/tigerbug.toml: feet 0.1143 m below the centre, foot radius 0.020 m -> 0.134 m.
+  EXPECT_NEAR(body.translation().z(), 0.1143 + 0.020, 1e-3);
   EXPECT_DOUBLE_EQ(body.translation().x(), 0.0);
 }
 
