@@ -191,6 +191,13 @@ void Controller::OnJointState(const joint_state_t& m) {
     for (int j = 0; j < 3; ++j) measured_[i][j] = m.position[JointIndex(i, j)];
   have_state_ = true;
   state_seen_tick_ = last_tick_ + 1;
+  if (m.source == joint_state_t::SOURCE_HARDWARE) {
+    measured_hw_ = measured_;
+    hw_seen_tick_ = state_seen_tick_;
+  } else {
+    measured_sim_ = measured_;
+    sim_seen_tick_ = state_seen_tick_;
+  }
 }
 
 void Controller::OnImu(const imu_t& m) {
@@ -312,10 +319,12 @@ joint_cmd_t Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
       core_.SetGait(p);
     }
     const bool move = !deadman_ && armed_;
-    // Touch-down confirmation uses the measured pose only while it is fresh: the state of
-    // this tick (lockstep) or of the last two periods (wall clock).
-    const bool fresh_state = have_state_ && tick - state_seen_tick_ <= 2;
-    core_.SetMeasured(fresh_state ? &measured_ : nullptr);
+    // Touch-down confirmation uses a measured pose only while it is fresh: the state of this
+    // tick (lockstep) or of the last two periods (wall clock); the real robot's when it has
+    // one, so that a twin simulator beside it does not decide when the robot steps.
+    const bool hw_fresh = hw_seen_tick_ >= 0 && tick - hw_seen_tick_ <= 2;
+    const bool sim_fresh = sim_seen_tick_ >= 0 && tick - sim_seen_tick_ <= 2;
+    core_.SetMeasured(hw_fresh ? &measured_hw_ : sim_fresh ? &measured_sim_ : nullptr);
     core_.Step(move ? MotionOf(active_) : MotionCommand{});
     if (deadman_) {
       if (released_)

@@ -126,10 +126,13 @@ class Controller {
   std::string estop_by_;
   bool reset_requested_ = false;
 
-  // Measured joints.
+  // Measured joints: the latest from any source (start-up, e-stop resume), and per source
+  // for touch-down confirmation, which prefers the hardware when both run (twin).
   bool have_state_ = false;
   JointArray measured_{};
   int64_t state_seen_tick_ = -1;
+  JointArray measured_hw_{}, measured_sim_{};
+  int64_t hw_seen_tick_ = -1, sim_seen_tick_ = -1;
   std::map<int, int64_t> state_seq_;  // per source
   int64_t imu_seq_ = -1;
 

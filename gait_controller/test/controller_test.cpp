@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace hexapod::gait {
 namespace {
@@ -113,6 +114,43 @@ TEST(ControllerTest, WalksAfterANeutralCommandWithTwoFeetLifted) {
     EXPECT_TRUE(r.last.torque_enable);
   }
   EXPECT_TRUE(r.c.Status().walking);
+}
+
+joint_state_t StateOf(const joint_cmd_t& cmd, int64_t seq, int8_t source) {
+  joint_state_t s = State(seq, {0, 0, 0}, source);
+  for (int j = 0; j < kNumJoints; ++j) s.position[j] = cmd.position[j];
+  return s;
+}
+
+// Walks 60 ticks feeding each tick a joint state per source: `lag` ticks behind the command
+// (0 = a perfect servo), or none when lag < 0. Returns the ticks spent waiting for touch-down.
+int64_t TouchdownWaits(int sim_lag, int hw_lag) {
+  Rig r;
+  r.Send(0);
+  r.Step();
+  std::vector<joint_cmd_t> sent(1, r.last);
+  for (int t = 0; t < 60; ++t) {
+    auto at = [&](int lag) { return sent[std::max<int>(0, static_cast<int>(sent.size()) - 1 - lag)]; };
+    // The simulator's state arrives last: "the latest state" would be the simulator's.
+    if (hw_lag >= 0) r.c.OnJointState(StateOf(at(hw_lag), t + 1, joint_state_t::SOURCE_HARDWARE));
+    if (sim_lag >= 0) r.c.OnJointState(StateOf(at(sim_lag), t + 1, joint_state_t::SOURCE_SIM));
+    r.Send(0.04);
+    r.Step();
+    sent.push_back(r.last);
+    EXPECT_EQ(Lifted(r.c.Status()), 2);
+  }
+  return r.c.Status().touchdown_wait_count;
+}
+
+TEST(ControllerTest, TouchdownConfirmationTrustsTheRobotOverATwinSimulator) {
+  // A servo three ticks late leaves the landing feet up when the swing's sub-steps end.
+  EXPECT_GT(TouchdownWaits(/*sim*/ 3, /*hw*/ -1), 0);
+  EXPECT_EQ(TouchdownWaits(/*sim*/ 0, /*hw*/ -1), 0);
+  // Both running (twin): the hardware's state decides, whatever arrives last.
+  EXPECT_GT(TouchdownWaits(/*sim*/ 0, /*hw*/ 3), 0);
+  EXPECT_EQ(TouchdownWaits(/*sim*/ 3, /*hw*/ 0), 0);
+  // No measurement at all: the paper's fixed timing.
+  EXPECT_EQ(TouchdownWaits(-1, -1), 0);
 }
 
 TEST(ControllerTest, DeadmanStopsWalkingAndNeedsANeutralCommandToResume) {

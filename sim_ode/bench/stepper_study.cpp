@@ -97,7 +97,22 @@ int main(int argc, char** argv) {
     variants.push_back({std::move(name), c});
   };
   const char* sweep = std::getenv("SWEEP");
-  if (sweep) {
+  if (sweep && std::string(sweep) == "cfm") {
+    // QuickStep at 1 kHz with few iterations: does softening the constraints (global CFM,
+    // joints and servo motors) buy convergence? ODE's header suggests "Increase CFM".
+    for (int it : {5, 8, 10, 15})
+      for (double cfm : {1e-9, 1e-5, 1e-4, 1e-3})
+        for (double erp : {0.2, 0.5}) {
+          char name[64];
+          std::snprintf(name, sizeof name, "quick it=%d cfm=%.0e erp=%.1f", it, cfm, erp);
+          add(name, [=](SimConfig& c) {
+            c.stepper = Stepper::kQuickStep;
+            c.quickstep_iterations = it;
+            c.cfm = cfm;
+            c.erp = erp;
+          });
+        }
+  } else if (sweep) {
     for (double rate : {250.0, 500.0, 1000.0})
       for (int it : {10, 20, 30})
         for (double erp : {0.2, 0.8}) {
