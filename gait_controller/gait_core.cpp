@@ -90,6 +90,8 @@ void GaitCoreConfig::Validate() const {
     fail("touch-down timeout must be in 0..10000 ticks, got " +
          std::to_string(touchdown_timeout_ticks));
   positive(touchdown_tolerance_m, "touch-down tolerance (m)");
+  if (!(recentre_step_fraction >= 0 && recentre_step_fraction <= 10))
+    fail("recentre step fraction must be in 0..10, got " + std::to_string(recentre_step_fraction));
 }
 
 GaitCore::GaitCore(const RobotDescription& robot, const GaitCoreConfig& config)
@@ -243,8 +245,29 @@ void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {
       const double fl = SwingFraction(k, km), fp = PushFraction(k, km, n);
       const PlanarStep lift(v.x() * fl, v.y() * fl, psi * fl);
       const PlanarStep push(v.x() * fp, v.y() * fp, psi * fp);
-      for (int i = 0; i < kNumLegs; ++i)
-        anchor_[i] = (swing_.legs[i] ? lift : push).Apply(anchor_[i]);
+      // Re-centring (GaitCoreConfig::recentre): where Table II's remaining sub-steps of this
+      // swing would put the foot, against where the centred gait lands it for this command.
+      const bool recentre = config_.recentre && (v.squaredNorm() > 0 || psi != 0);
+      double rest = 0;  // fraction of the swing's move still to come, this sub-step included
+      for (int j = k; j <= km; ++j) rest += SwingFraction(j, km);
+      const PlanarStep remaining(v.x() * rest, v.y() * rest, psi * rest);
+      const PlanarStep half(0.5 * v.x(), 0.5 * v.y(), 0.5 * psi);
+      const Eigen::Isometry3d neutral_to_c = BodyOffsetPose(offset_).inverse();
+      const double budget = config_.recentre_step_fraction * gait_.stride_m * fl;
+      for (int i = 0; i < kNumLegs; ++i) {
+        if (!swing_.legs[i]) {
+          anchor_[i] = push.Apply(anchor_[i]);
+          continue;
+        }
+        Eigen::Vector3d next = lift.Apply(anchor_[i]);
+        if (recentre && rest > 0) {
+          const Eigen::Vector3d target = half.Apply(neutral_to_c * home_feet_[i]);
+          Eigen::Vector2d c = (target - remaining.Apply(anchor_[i])).head<2>() * (fl / rest);
+          if (c.norm() > budget) c *= budget / c.norm();
+          next.head<2>() += c;
+        }
+        anchor_[i] = next;
+      }
     }
   } else if (k >= 1) {
     const double s = static_cast<double>(k) / km;

@@ -83,6 +83,17 @@ struct GaitCoreConfig {
   /// start; body manipulation goes on. Without a fresh measurement it does not wait.
   int touchdown_timeout_ticks = 10;
   double touchdown_tolerance_m = 0.001;
+  /// Stance re-centring. Table II moves every foot relative to where it is, so a changing walk
+  /// vector or yaw rate leaves the stance wherever the changes put it: it random-walks away
+  /// from home until the joints saturate (measured: 0.2 m in 40 s of a stick moved every
+  /// 0.14 s). With `recentre`, a lifted foot also steers towards its landing point of the
+  /// centred gait for the current command (its home position moved by half this swing's
+  /// planar step), by at most `recentre_step_fraction` * stride / k_max per sub-step on top
+  /// of Table II's move (2: a swing may correct by up to two strides, so that even a stick
+  /// reversed every swing cannot outrun it). For a steady command the centred gait *is* Table II's (the correction
+  /// is zero once the stance is centred); a zero command finishes a swing vertically as before.
+  bool recentre = true;
+  double recentre_step_fraction = 2.0;
 
   /// Defaults from the description: rate, gait, stand duration, servo step.
   static GaitCoreConfig FromDescription(const RobotDescription& robot);

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   std::string lcm_url, config = DefaultConfigPath(), ik_mode = "closed";
   double rate = 0, deadman_s = 0.5, startup_s = 0.5, touchdown_timeout_s = 0.2,
          touchdown_tolerance_m = 0.001;
-  bool lockstep = false, auto_stand = false;
+  bool lockstep = false, auto_stand = false, no_recentre = false;
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default or $LCM_DEFAULT_URL)");
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   app.add_option("--rate", rate,
@@ -135,6 +135,9 @@ int main(int argc, char** argv) {
                  "metres a measured foot may still be above its commanded touch-down point")
       ->check(CLI::Range(1e-5, 0.05))
       ->capture_default_str();
+  app.add_flag("--no-recentre", no_recentre,
+               "move the feet by the paper's Table II alone (no stance re-centring: the stance "
+               "drifts when the walk vector or yaw rate changes)");
   CLI11_PARSE(app, argc, argv);
 
   std::unique_ptr<lcm::LCM> lcm;
@@ -147,6 +150,7 @@ int main(int argc, char** argv) {
     cfg.auto_stand = auto_stand;
     cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
     cfg.SetTouchdown(touchdown_timeout_s, touchdown_tolerance_m);
+    cfg.core.recentre = !no_recentre;
     controller = std::make_unique<gait::Controller>(robot, cfg);
     lcm.reset(bus::OpenLcm(lcm_url));
   } catch (const ConfigError& e) {

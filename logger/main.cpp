@@ -143,7 +143,7 @@ int Main(int argc, char** argv) {
   ReplayOptions replay_options;
   double replay_rate = 0;
   std::string ik_mode;
-  bool auto_stand = false;
+  bool auto_stand = false, no_recentre = false;
   double deadman_s = 0.5;
   double startup_window_s = 0.5;
   double touchdown_timeout_s = 0.2, touchdown_tolerance_m = 0.001;
@@ -176,6 +176,7 @@ int Main(int argc, char** argv) {
   replay->add_option("--startup-window", startup_window_s, "Start-up window of the recorded run, s")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  replay->add_flag("--no-recentre", no_recentre, "The recorded run did not re-centre the stance");
   replay->add_option("--touchdown-timeout", touchdown_timeout_s,
                      "Touch-down timeout of the recorded run, s (0: it did not wait)")
       ->capture_default_str()
@@ -237,6 +238,7 @@ int Main(int argc, char** argv) {
     cfg.auto_stand = auto_stand;
     cfg.SetTimeouts(deadman_s, startup_window_s);
     cfg.SetTouchdown(touchdown_timeout_s, touchdown_tolerance_m);
+    cfg.core.recentre = !no_recentre;
     const auto start = std::chrono::steady_clock::now();
     const ReplayResult result = Replay(replay_log, robot, cfg, replay_options);
     const double cpu_s =

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace hexapod::gait {
 namespace {
@@ -17,10 +18,19 @@ const RobotDescription& Robot() {
   return d;
 }
 
+// The paper's Table II exactly (no re-centring): most properties below are the paper's.
 GaitCoreConfig Config(const std::string& gait = "pair", int k_max = 10) {
   GaitCoreConfig c = GaitCoreConfig::FromDescription(Robot());
   c.gait.name = gait;
   c.gait.k_max = k_max;
+  c.recentre = false;
+  return c;
+}
+
+// The controller's default: re-centring on.
+GaitCoreConfig Recentring(const std::string& gait = "pair", int k_max = 10) {
+  GaitCoreConfig c = Config(gait, k_max);
+  c.recentre = true;
   return c;
 }
 
@@ -621,6 +631,128 @@ RC_GTEST_PROP(GaitCoreProp, LaggingServosNeverLeaveFewerThanTheStanceOnTheGround
     prev = g.joints();
     measured = Lagged(measured, g.joints(), alpha);
   }
+}
+
+// --- Stance re-centring.
+double WorstOffsetFromHome(const GaitCore& g) {
+  double worst = 0;
+  for (int i = 0; i < kNumLegs; ++i)
+    worst = std::max(worst, (g.targets()[i] - g.home_feet()[i]).head<2>().norm());
+  return worst;
+}
+
+RC_GTEST_PROP(GaitCoreProp, RecentringKeepsTheStanceHomeWhateverTheStickDoes, ()) {
+  // A driver moving the stick every few ticks (walk vector and yaw rate), for 100 s: with
+  // Table II alone the stance wanders off without bound (0.2 m after 40 s, 0.8 m after
+  // 400 s, joints saturated: the next test); re-centred, it stays bounded by the gait's own
+  // range: a foot lands up to half a stride and half a swing's turn ahead of home, and the
+  // pushes of a reversed command carry it a stride and a turn the other way. Bound: 1.5 x
+  // (stride + turn of a swing at the home radius); a sweep of every gait, k_max 4..14 and
+  // stick periods 1..29 ticks reached 1.37 x.
+  const std::string gait = *rc::gen::element<std::string>("pair", "tripod", "wave");
+  GaitCoreConfig cfg = Recentring(gait, *rc::gen::inRange(4, 15));
+  GaitCore g = Standing(cfg);
+  const int every = *rc::gen::inRange(1, 30);
+  MotionCommand c;
+  double worst = 0;
+  for (int t = 0; t < 5000; ++t) {
+    if (t % every == 0) {
+      c.walk_m = *WalkVector(cfg.gait.stride_m);
+      c.yaw_rate = *Uniform(-0.5, 0.5);
+    }
+    g.Step(c);
+    worst = std::max(worst, WorstOffsetFromHome(g));
+  }
+  const double turn = 0.5 * (cfg.gait.k_max + 1) / cfg.control_rate_hz * g.home_feet()[0].head<2>().norm();
+  RC_LOG() << "worst " << worst << " m, k_max " << cfg.gait.k_max << ", every " << every
+            << ", saturated " << g.saturation_count() << "\n";
+  RC_ASSERT(worst <= 1.5 * (cfg.gait.stride_m + turn));
+  // A joint may touch its limit for a tick or two when a foot sits at the workspace's edge
+  // (1-3 joint-ticks in 1 of ~200 runs); Table II alone saturates thousands (next test).
+  RC_ASSERT(g.saturation_count() <= 10);
+}
+
+TEST(GaitCoreTest, WithoutRecentringTheSameStickWalksTheStanceAway) {
+  // The same kind of driving as above with the paper's Table II alone: the reason for it.
+  GaitCore g = Standing(Config());
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  MotionCommand c;
+  for (int t = 0; t < 2000; ++t) {
+    if (t % 7 == 0) {
+      c.walk_m = Eigen::Vector2d(u(rng), u(rng)) * 0.04 / std::sqrt(2.0);
+      c.yaw_rate = 0.3 * u(rng);
+    }
+    g.Step(c);
+  }
+  EXPECT_GT(WorstOffsetFromHome(g), 0.1);
+  EXPECT_GT(g.saturation_count(), 1000);
+}
+
+RC_GTEST_PROP(GaitCoreProp, RecentredSteadyWalkingIsTableII, ()) {
+  // Once centred, a steady command moves the feet exactly as Table II does: lifted +V (and
+  // +psi) per swing, pushers -V/(n-1); the body advances n/(n-1) V per cycle; and the feet
+  // range over home +- V/2.
+  const std::string gait = *rc::gen::element<std::string>("pair", "tripod", "wave");
+  const int k_max = *rc::gen::inRange(2, 20);
+  GaitCore g = Standing(Recentring(gait, k_max));
+  const int n = g.table().num_phases();
+  MotionCommand c;
+  c.walk_m = *WalkVector(Robot().gait.stride_m);
+  for (int t = 0; t < 4 * n * (k_max + 1); ++t) g.Step(c);  // converge (bounded budget)
+  for (int phase = 0; phase < 2 * n; ++phase) {
+    const FootArray before = g.targets();
+    const int p = (g.swinging() && g.k() == k_max) ? (g.phase() + 1) % n : g.phase();
+    for (int t = 0; t <= k_max; ++t) g.Step(c);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const Eigen::Vector2d moved = (g.targets()[i] - before[i]).head<2>();
+      const Eigen::Vector2d expected = g.table().phases[p][i] ? c.walk_m : Eigen::Vector2d(-c.walk_m / (n - 1));
+      RC_ASSERT((moved - expected).norm() < 1e-9);
+      RC_ASSERT((g.targets()[i] - g.home_feet()[i]).head<2>().norm() <= 0.5 * c.walk_m.norm() + 1e-9);
+    }
+  }
+}
+
+RC_GTEST_PROP(GaitCoreProp, RecentringBoundsALiftedFootsStepAndTheJointSteps, ()) {
+  GaitCoreConfig cfg = Recentring("pair", *rc::gen::inRange(4, 20));
+  GaitCore g = Standing(cfg);
+  // Per sub-step: Table II's V / k_max and psi / k_max of arc, plus the correction's budget.
+  const int km = cfg.gait.k_max;
+  const double max_h = (1 + cfg.recentre_step_fraction) * cfg.gait.stride_m / km + 1e-12;
+  MotionCommand c;
+  FootArray prev = g.targets();
+  JointArray prev_q = g.joints();
+  for (int t = 0; t < 400; ++t) {
+    if (*rc::gen::inRange(0, 4) == 0) {
+      c.walk_m = *WalkVector(cfg.gait.stride_m);
+      c.yaw_rate = *Uniform(-0.5, 0.5);
+    }
+    g.Step(c);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const double psi = std::abs(c.yaw_rate) * (km + 1) / cfg.control_rate_hz;
+      RC_ASSERT((g.targets()[i] - prev[i]).head<2>().norm() <=
+                max_h + prev[i].head<2>().norm() * psi / km);
+      RC_ASSERT((g.joints()[i] - prev_q[i]).cwiseAbs().maxCoeff() <= cfg.ik.max_joint_step_rad + 1e-12);
+    }
+    prev = g.targets();
+    prev_q = g.joints();
+  }
+}
+
+TEST(GaitCoreTest, RecentringStopsStillComeDownVertically) {
+  GaitCore g = Standing(Recentring());
+  MotionCommand c;
+  c.walk_m = Eigen::Vector2d(0.03, -0.02);
+  c.yaw_rate = 0.4;
+  for (int t = 0; t < 37; ++t) g.Step(c);
+  ASSERT_TRUE(g.swinging());
+  const FootArray at_stop = g.targets();
+  for (int t = 0; t <= 11; ++t) {
+    g.Step(MotionCommand{});
+    for (int i = 0; i < kNumLegs; ++i)
+      EXPECT_EQ((g.targets()[i] - at_stop[i]).head<2>().norm(), 0) << t;
+  }
+  EXPECT_FALSE(g.swinging());
 }
 
 }  // namespace
