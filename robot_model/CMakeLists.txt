@@ -1,6 +1,8 @@
 # hexapod_robot: the robot description and the Table I kinematics, shared by every process.
 # Pure: no clock, no socket, no global state.
-add_library(hexapod_robot SHARED description.cpp kinematics.cpp)
+# toml_reader.cpp: typed TOML getters whose errors name the file, key and value (robot
+# description, sim config, teleop mapping); the only file here that includes toml++.
+add_library(hexapod_robot SHARED description.cpp kinematics.cpp toml_reader.cpp)
 target_include_directories(hexapod_robot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_robot PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(hexapod_robot PRIVATE HEXAPOD_DEFAULT_CONFIG="${HEXAPOD_DEFAULT_CONFIG}")
@@ -8,4 +10,5 @@ target_compile_definitions(hexapod_robot PRIVATE HEXAPOD_DEFAULT_CONFIG="${HEXAP
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME description_test SOURCES test/description_test.cpp LIBS hexapod_robot)
   hexapod_add_test(NAME kinematics_test SOURCES test/kinematics_test.cpp LIBS hexapod_robot)
+  hexapod_add_test(NAME toml_reader_test SOURCES test/toml_reader_test.cpp LIBS hexapod_robot)
 endif()
