@@ -7,7 +7,7 @@
 add_library(hexapod_sim_core STATIC sim_config.cpp servo.cpp sim_model.cpp simulator.cpp summary.cpp)
 target_include_directories(hexapod_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_sim_core PUBLIC hexapod_robot PkgConfig::ODE
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(hexapod_sim_core PRIVATE
   HEXAPOD_DEFAULT_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/sim.toml")
 
