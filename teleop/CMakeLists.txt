@@ -11,7 +11,7 @@ add_library(hexapod_teleop_core STATIC
   mapping.cpp mapping_config.cpp keyboard.cpp virtual_gamepad_script.cpp publish_schedule.cpp)
 target_include_directories(hexapod_teleop_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_teleop_core PUBLIC hexapod_lcmtypes hexapod_command_script
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE hexapod_robot)  # robot_model/toml_reader reads the mapping file
 target_compile_definitions(hexapod_teleop_core PRIVATE
   HEXAPOD_TELEOP_DEFAULT_MAPPING="${CMAKE_CURRENT_SOURCE_DIR}/config/xbox360.toml")
 

@@ -157,8 +157,9 @@ struct MappingConfig {
 };
 
 /// Parses a mapping file (TOML). Every key is optional (defaults above). Throws
-/// std::runtime_error naming the source, the key and the value on an unknown key, a wrong
-/// type, an out-of-range number, an unknown button name, or a button bound twice.
+/// hexapod::ConfigError (a std::runtime_error) naming the source, the key and the value on an
+/// unknown key, a wrong type, an out-of-range number, an unknown button name, or a button
+/// bound twice.
 MappingConfig ParseMappingConfig(std::string_view toml_text, std::string_view source);
 MappingConfig LoadMappingConfig(const std::string& path);
 /// $HEXAPOD_TELEOP_MAPPING if set, else the repository's teleop/config/xbox360.toml.
