@@ -9,6 +9,7 @@ inline constexpr const char* kGamepad = "HEXAPOD_GAMEPAD";          // gamepad_t
 inline constexpr const char* kTeleop = "HEXAPOD_TELEOP";            // teleop_cmd_t, teleop
 inline constexpr const char* kJointCmd = "HEXAPOD_JOINT_CMD";       // joint_cmd_t, controller
 inline constexpr const char* kGaitStatus = "HEXAPOD_GAIT_STATUS";   // gait_status_t, controller
+inline constexpr const char* kGaitConfig = "HEXAPOD_GAIT_CONFIG";   // gait_config_t, controller
 inline constexpr const char* kJointState = "HEXAPOD_JOINT_STATE";   // joint_state_t, sim/servo
 inline constexpr const char* kImu = "HEXAPOD_IMU";                  // imu_t, sim
 inline constexpr const char* kGps = "HEXAPOD_GPS";                  // gps_t, sim

@@ -44,6 +44,50 @@ void ControllerConfig::SetTouchdown(double timeout_s, double tolerance_m) {
   core.touchdown_tolerance_m = tolerance_m;
 }
 
+gait_config_t ConfigMessage(const ControllerConfig& c) {
+  gait_config_t m{};
+  m.control_rate_hz = c.core.control_rate_hz;
+  m.ik_mode = c.core.ik_mode == IkMode::kOpenLoop ? gait_config_t::IK_OPEN_LOOP
+                                                   : gait_config_t::IK_CLOSED_LOOP;
+  m.deadman_ticks = c.deadman_ticks;
+  m.startup_window_ticks = c.startup_window_ticks;
+  m.auto_stand = c.auto_stand;
+  m.touchdown_timeout_ticks = c.core.touchdown_timeout_ticks;
+  m.touchdown_tolerance_m = c.core.touchdown_tolerance_m;
+  m.recentre = c.core.recentre;
+  m.recentre_step_fraction = c.core.recentre_step_fraction;
+  return m;
+}
+
+bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::string* why) {
+  ControllerConfig c = *config;
+  if (!(std::isfinite(m.control_rate_hz) && m.control_rate_hz > 0)) {
+    if (why) *why = "control_rate_hz " + std::to_string(m.control_rate_hz);
+    return false;
+  }
+  if (m.ik_mode != gait_config_t::IK_CLOSED_LOOP && m.ik_mode != gait_config_t::IK_OPEN_LOOP) {
+    if (why) *why = "ik_mode " + std::to_string(m.ik_mode);
+    return false;
+  }
+  c.core.control_rate_hz = m.control_rate_hz;
+  c.core.ik_mode = m.ik_mode == gait_config_t::IK_OPEN_LOOP ? IkMode::kOpenLoop : IkMode::kClosedLoop;
+  c.deadman_ticks = m.deadman_ticks;
+  c.startup_window_ticks = m.startup_window_ticks;
+  c.auto_stand = m.auto_stand;
+  c.core.touchdown_timeout_ticks = m.touchdown_timeout_ticks;
+  c.core.touchdown_tolerance_m = m.touchdown_tolerance_m;
+  c.core.recentre = m.recentre;
+  c.core.recentre_step_fraction = m.recentre_step_fraction;
+  try {
+    c.Validate();
+  } catch (const std::invalid_argument& e) {
+    if (why) *why = e.what();
+    return false;
+  }
+  *config = c;
+  return true;
+}
+
 void ControllerConfig::SetTimeouts(double deadman_s, double startup_window_s) {
   deadman_ticks = std::max(1, static_cast<int>(std::lround(deadman_s * core.control_rate_hz)));
   startup_window_ticks =

@@ -26,6 +26,7 @@
 #include <string>
 
 #include "gait_controller/gait_core.h"
+#include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/imu_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
@@ -63,6 +64,14 @@ struct ControllerConfig {
   /// Throws std::invalid_argument naming the field.
   void Validate() const;
 };
+
+/// The settings as published on HEXAPOD_GAIT_CONFIG (utime, tick, description fields and
+/// lockstep are the caller's to fill).
+gait_config_t ConfigMessage(const ControllerConfig& config);
+/// The settings a HEXAPOD_GAIT_CONFIG message names, applied over *config (the rest, e.g. the
+/// gait and rate limits, comes from the description). Returns false, leaving *config as it
+/// was, and says why when a value is out of range.
+bool ApplyConfigMessage(const gait_config_t& msg, ControllerConfig* config, std::string* why);
 
 class Controller {
  public:

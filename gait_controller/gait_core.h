@@ -36,6 +36,11 @@ namespace hexapod::gait {
 
 using JointArray = std::array<JointVector, kNumLegs>;     // radians, per leg [hip, knee, ankle]
 using FootArray = std::array<Eigen::Vector3d, kNumLegs>;  // metres, centre frame
+inline FootArray ZeroFeet() {
+  FootArray f;
+  f.fill(Eigen::Vector3d::Zero());
+  return f;
+}
 
 enum class Mode { kResting, kStandingUp, kStanding, kSittingDown };
 
@@ -164,7 +169,8 @@ class GaitCore {
     std::array<bool, kNumLegs> legs{};
     int k = -1, k_max = 10;
     double lift_mag = 0;
-    FootArray start{}, goal{};  // kReplace: anchors at lift-off and at touch-down
+    // kReplace: anchors at lift-off and at touch-down (zeroed: Eigen leaves them unset).
+    FootArray start = ZeroFeet(), goal = ZeroFeet();
   };
   enum class ActionKind { kJointRamp, kBodyHeight, kReplace, kFinishSwing, kBodyNeutral };
   struct Action {

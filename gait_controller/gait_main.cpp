@@ -1,5 +1,6 @@
 // hexapod-gait: the gait controller process. Subscribes HEXAPOD_TELEOP, HEXAPOD_JOINT_STATE
-// and HEXAPOD_IMU; publishes HEXAPOD_JOINT_CMD and HEXAPOD_GAIT_STATUS once per tick.
+// and HEXAPOD_IMU; publishes HEXAPOD_JOINT_CMD and HEXAPOD_GAIT_STATUS once per tick, and its
+// settings on HEXAPOD_GAIT_CONFIG at the first tick and then once a second (for replay).
 // All logic is in Controller (controller.h); this file parses flags, wires LCM and loops:
 //   wall clock (default): its own fixed-rate timer, utime = wall time;
 //   --lockstep: one tick per new HEXAPOD_JOINT_STATE from the simulator (source SIM), with
@@ -27,6 +28,8 @@ struct Shell {
   lcm::LCM* lcm;
   gait::Controller* controller;
   bool lockstep = false;
+  gait_config_t config{};     // filled in main; utime and tick set at each publication
+  int64_t config_every = 50;  // ticks: once a second
   int64_t tick = 0;
   int64_t last_state_tick = INT64_MIN;
   int64_t overruns = 0;
@@ -66,6 +69,11 @@ struct Shell {
   }
 
   void Publish(const joint_cmd_t& cmd) {
+    if (cmd.tick % config_every == 0) {  // before the command, so a log has it first
+      config.utime = cmd.utime;
+      config.tick = cmd.tick;
+      lcm->publish(channels::kGaitConfig, &config);
+    }
     if (controller->started()) lcm->publish(channels::kJointCmd, &cmd);
     const gait_status_t status = controller->Status();
     lcm->publish(channels::kGaitStatus, &status);
@@ -162,6 +170,11 @@ int main(int argc, char** argv) {
   }
 
   Shell shell{lcm.get(), controller.get(), lockstep};
+  shell.config = gait::ConfigMessage(controller->config());
+  shell.config.description_path = config;
+  shell.config.description_hash = FileHash(config);
+  shell.config.lockstep = lockstep;
+  shell.config_every = std::max<int64_t>(1, std::llround(controller->config().core.control_rate_hz));
   lcm->subscribe(channels::kTeleop, &Shell::OnTeleop, &shell);
   lcm->subscribe(channels::kJointState, &Shell::OnJointState, &shell);
   lcm->subscribe(channels::kImu, &Shell::OnImu, &shell);

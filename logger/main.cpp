@@ -2,13 +2,16 @@
 // deterministic replay of LCM logs. Only parses flags and calls the library.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
+#include "bus/channels.h"
 #include "logger/export.h"
 #include "logger/plot.h"
 #include "logger/recorder.h"
@@ -153,8 +156,9 @@ int Main(int argc, char** argv) {
       "teleop commands and joint states in the order and at the ticks the commands record, "
       "and compare: exit 0 when all are identical, 1 and the first divergence (tick, joint, "
       "logged vs recomputed) otherwise, 3 when inputs named by the commands are missing from "
-      "the log. The controller settings must be those of the recorded run (defaults: "
-      "hexapod-gait's, from --config).");
+      "the log. The controller settings are those of the recorded run's HEXAPOD_GAIT_CONFIG "
+      "when the log has one (else hexapod-gait's defaults, from --config); the flags below "
+      "override them.");
   replay->add_option("LOG", replay_log, "LCM log file")->required()->check(CLI::ExistingFile);
   replay
       ->add_option("--tolerance", replay_options.tolerance_rad,
@@ -226,19 +230,35 @@ int Main(int argc, char** argv) {
     return 0;
   }
   if (*replay) {
-    RobotDescription robot = LoadRobotDescription(config.empty() ? DefaultConfigPath() : config);
-    if (replay_rate <= 0) {
-      // The rate of the recorded run, from its first joint command.
-      const double period_s = FirstCommandPeriod(replay_log);
-      if (period_s > 0) replay_rate = 1.0 / period_s;
+    const std::string description = config.empty() ? DefaultConfigPath() : config;
+    RobotDescription robot = LoadRobotDescription(description);
+    // The recorded run's settings (its HEXAPOD_GAIT_CONFIG when the controller published
+    // one); flags given here override them one by one.
+    RecordedSettings recorded = RecordedConfig(replay_log, &robot, replay_rate);
+    gait::ControllerConfig& cfg = recorded.config;
+    const bool logged = recorded.from_log;
+    std::printf("settings: %s\n", logged ? "from the log's HEXAPOD_GAIT_CONFIG"
+                                         : "hexapod-gait's defaults (none in the log)");
+    if (!recorded.warning.empty()) std::fprintf(stderr, "hexapod-log: %s\n", recorded.warning.c_str());
+    if (recorded.message && recorded.message->description_hash != 0 &&
+        recorded.message->description_hash != hexapod::FileHash(description)) {
+      std::fprintf(stderr,
+                   "hexapod-log: warning: the run used another robot description (%s) than %s\n",
+                   recorded.message->description_path.c_str(), description.c_str());
     }
-    if (replay_rate > 0) robot.gait.control_rate_hz = replay_rate;
-    gait::ControllerConfig cfg = DefaultReplayConfig(robot);
-    if (ik_mode == "open") cfg.core.ik_mode = gait::IkMode::kOpenLoop;
-    cfg.auto_stand = auto_stand;
-    cfg.SetTimeouts(deadman_s, startup_window_s);
-    cfg.SetTouchdown(touchdown_timeout_s, touchdown_tolerance_m);
-    cfg.core.recentre = !no_recentre;
+    const double rate = cfg.core.control_rate_hz;
+    auto ticks = [rate](double s) { return static_cast<int>(std::lround(s * rate)); };
+    if (replay->count("--ik-mode"))
+      cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
+    if (replay->count("--auto-stand")) cfg.auto_stand = auto_stand;
+    if (!logged || replay->count("--deadman")) cfg.deadman_ticks = std::max(1, ticks(deadman_s));
+    if (!logged || replay->count("--startup-window"))
+      cfg.startup_window_ticks = std::max(0, ticks(startup_window_s));
+    if (!logged || replay->count("--touchdown-timeout"))
+      cfg.core.touchdown_timeout_ticks = std::max(0, ticks(touchdown_timeout_s));
+    if (!logged || replay->count("--touchdown-tolerance"))
+      cfg.core.touchdown_tolerance_m = touchdown_tolerance_m;
+    if (replay->count("--no-recentre")) cfg.core.recentre = false;
     const auto start = std::chrono::steady_clock::now();
     const ReplayResult result = Replay(replay_log, robot, cfg, replay_options);
     const double cpu_s =

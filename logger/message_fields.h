@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "bus/channels.h"
+#include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/gamepad_t.hpp"
 #include "hexapod/gps_t.hpp"
@@ -58,6 +59,24 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("num_rejects", m.num_rejects);
   v.Field("reject_reason", m.reject_reason);
   v.Field("reject_count", m.reject_count);
+}
+
+template <class V>
+void VisitFields(const gait_config_t& m, V& v) {
+  v.Field("utime", m.utime);
+  v.Field("tick", m.tick);
+  v.Field("description_path", m.description_path);
+  v.Field("description_hash", m.description_hash);
+  v.Field("control_rate_hz", m.control_rate_hz);
+  v.Bool("lockstep", m.lockstep);
+  v.Field("ik_mode", m.ik_mode);
+  v.Field("deadman_ticks", m.deadman_ticks);
+  v.Field("startup_window_ticks", m.startup_window_ticks);
+  v.Bool("auto_stand", m.auto_stand);
+  v.Field("touchdown_timeout_ticks", m.touchdown_timeout_ticks);
+  v.Field("touchdown_tolerance_m", m.touchdown_tolerance_m);
+  v.Bool("recentre", m.recentre);
+  v.Field("recentre_step_fraction", m.recentre_step_fraction);
 }
 
 template <class V>
@@ -189,6 +208,7 @@ bool ForEachMessageType(F&& f) {
          f.template operator()<teleop_cmd_t>(channels::kTeleop) ||
          f.template operator()<joint_cmd_t>(channels::kJointCmd) ||
          f.template operator()<gait_status_t>(channels::kGaitStatus) ||
+         f.template operator()<gait_config_t>(channels::kGaitConfig) ||
          f.template operator()<joint_state_t>(channels::kJointState) ||
          f.template operator()<imu_t>(channels::kImu) ||
          f.template operator()<gps_t>(channels::kGps) ||

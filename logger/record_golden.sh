@@ -15,17 +15,21 @@ if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   exec "$root/tools/netns-run" "$0" "$build" "$@"
 fi
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(walk_straight turn body_manipulation direction_change deadman wall_clock)
+[ ${#names[@]} -gt 0 ] || names=(walk_straight turn body_manipulation direction_change deadman wall_clock paper_flags)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for name in "${names[@]}"; do
   tail=0
   [ "$name" = deadman ] && tail=1.5
+  # Controller flags: defaults, except one log made with the paper's own settings.
+  gait_flags=()
+  [ "$name" = paper_flags ] && gait_flags=(--ik-mode open --no-recentre --touchdown-timeout 0)
   # Only what replay needs, except one log that keeps more for the plots.
-  channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE)'
-  [ "$name" = walk_straight ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_STATUS|SIM_TRUTH|IMU)'
+  # (HEXAPOD_GAIT_CONFIG: the controller's settings, which replay takes from the log.)
+  channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG)'
+  [ "$name" = walk_straight ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG|GAIT_STATUS|SIM_TRUTH|IMU)'
   # Wall clock: the status shows the controller's first ticks (replay's start-up).
-  [ "$name" = wall_clock ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_STATUS)'
+  [ "$name" = wall_clock ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG|GAIT_STATUS)'
   "$build/bin/hexapod-log" record -q --writer native --dir "$work" --file "$name.lcmlog" --channels "$channels" &
   rec=$!
   while [ ! -e "$work/$name.lcmlog" ]; do sleep 0.02; done
@@ -39,7 +43,7 @@ for name in "${names[@]}"; do
     "$build/bin/hexapod-sim" --quiet --start home --duration "$(awk -v d="$duration" 'BEGIN { print d + 0.6 }')" &
     sim=$!
     sleep 0.05
-    "$build/bin/hexapod-gait" 2>"$work/gait.err" &
+    "$build/bin/hexapod-gait" "${gait_flags[@]}" 2>"$work/gait.err" &
     gait=$!
     sleep 0.3
     "$build/bin/hexapod-teleop" --script "$root/logger/golden/$name.txt" --rate 25 \
@@ -50,7 +54,7 @@ for name in "${names[@]}"; do
     "$build/bin/hexapod-teleop" --script "$root/logger/golden/$name.txt" --sim-clock --rate 25 \
       --sender golden-script --quiet &
     driver=$!
-    "$build/bin/hexapod-gait" --lockstep 2>"$work/gait.err" &
+    "$build/bin/hexapod-gait" --lockstep "${gait_flags[@]}" 2>"$work/gait.err" &
     gait=$!
     sleep 0.5
     "$build/bin/hexapod-sim" --lockstep --quiet --start home --duration "$duration"

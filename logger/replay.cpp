@@ -139,6 +139,38 @@ double FirstCommandPeriod(const std::string& path) {
   return 0;
 }
 
+std::optional<gait_config_t> LoggedGaitConfig(const std::string& path) {
+  LogReader reader(path);
+  while (const Event* ev = reader.Next()) {
+    if (ev->channel != channels::kGaitConfig) continue;
+    Logged e{ev->log_utime, ev->channel, {ev->data, ev->data + ev->size}};
+    gait_config_t m;
+    if (Decode(e, &m)) return m;
+  }
+  return std::nullopt;
+}
+
+RecordedSettings RecordedConfig(const std::string& path, RobotDescription* robot, double rate_hz) {
+  RecordedSettings out;
+  out.message = LoggedGaitConfig(path);
+  if (rate_hz <= 0 && out.message && std::isfinite(out.message->control_rate_hz))
+    rate_hz = out.message->control_rate_hz;
+  if (rate_hz <= 0) {
+    const double period_s = FirstCommandPeriod(path);
+    if (period_s > 0) rate_hz = 1.0 / period_s;
+  }
+  if (rate_hz > 0) robot->gait.control_rate_hz = rate_hz;
+  out.config = DefaultReplayConfig(*robot);
+  if (out.message) {
+    std::string why;
+    out.from_log = gait::ApplyConfigMessage(*out.message, &out.config, &why);
+    if (!out.from_log)
+      out.warning = "the log's " + std::string(channels::kGaitConfig) + " is unusable (" + why +
+                    "): hexapod-gait's defaults instead";
+  }
+  return out;
+}
+
 ReplayResult Replay(const std::string& path, const RobotDescription& robot,
                     const gait::ControllerConfig& config, const ReplayOptions& options) {
   ReplayResult result;

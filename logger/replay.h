@@ -11,8 +11,12 @@
 //   reject counters, so their exact position does not matter for the joint commands.
 // - joint states: in lockstep (state_tick >= 0) the logged HEXAPOD_JOINT_STATE up to and
 //   including the one with tick == state_tick; otherwise those logged before the command
-//   (log order: the controller uses measured joints only to start and to resume after an
-//   e-stop).
+//   (log order; the controller uses measured joints to start, to resume after an e-stop and
+//   to confirm touch-downs, so a wall-clock replay is exact when the logger received the
+//   states in the order the controller did: it does on one machine's loopback, where both
+//   read the same multicast stream).
+// - settings: `hexapod-log replay` takes them from the log's HEXAPOD_GAIT_CONFIG when it has
+//   one (LoggedGaitConfig), so a run made with non-default flags replays without them.
 // - start-up: the controller publishes joint commands only once started, but a gait status
 //   every tick. The statuses before the first command give the unpublished ticks, which are
 //   replayed with the inputs logged before each. On the wall clock (state_tick < 0) the
@@ -71,6 +75,22 @@ gait::ControllerConfig DefaultReplayConfig(const RobotDescription& robot);
 
 /// period_s of the first decodable HEXAPOD_JOINT_CMD of the log (0 when none).
 double FirstCommandPeriod(const std::string& path);
+
+/// The first decodable HEXAPOD_GAIT_CONFIG of a log (the recorded run's controller settings),
+/// if it has one.
+std::optional<gait_config_t> LoggedGaitConfig(const std::string& path);
+
+/// The settings to replay a log with: hexapod-gait's defaults for the description at the
+/// recorded control rate (rate_hz > 0 forces one; else the log's HEXAPOD_GAIT_CONFIG, else
+/// its first command's period), with the log's HEXAPOD_GAIT_CONFIG applied when it has a
+/// valid one. Sets robot->gait.control_rate_hz to the rate used.
+struct RecordedSettings {
+  gait::ControllerConfig config;
+  std::optional<gait_config_t> message;  // the log's HEXAPOD_GAIT_CONFIG, if any
+  bool from_log = false;                 // message applied
+  std::string warning;                   // why a message could not be applied
+};
+RecordedSettings RecordedConfig(const std::string& path, RobotDescription* robot, double rate_hz);
 
 /// Replays the log at `path`. Throws std::runtime_error when the log cannot be read or
 /// (with write_path) written; content problems are reported in the result.

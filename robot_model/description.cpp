@@ -1,6 +1,8 @@
 #include "robot_model/description.h"
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "robot_model/toml_reader.h"
@@ -96,6 +98,17 @@ RobotDescription LoadRobotDescription(const std::string& path) {
 std::string DefaultConfigPath() {
   if (const char* env = std::getenv("HEXAPOD_CONFIG"); env && *env) return env;
   return HEXAPOD_DEFAULT_CONFIG;
+}
+
+int64_t FileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return 0;
+  uint64_t h = 14695981039346656037ull;
+  for (auto it = std::istreambuf_iterator<char>(in); it != std::istreambuf_iterator<char>(); ++it) {
+    h ^= static_cast<unsigned char>(*it);
+    h *= 1099511628211ull;
+  }
+  return static_cast<int64_t>(h);
 }
 
 }  // namespace hexapod

@@ -3,6 +3,7 @@
 // The robot description: one TOML file (config/tigerbug.toml) read by every process.
 
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -94,5 +95,9 @@ RobotDescription LoadRobotDescription(const std::string& path);
 /// The file a process reads when given no --config: $HEXAPOD_CONFIG if set, else the
 /// repository's config/tigerbug.toml.
 std::string DefaultConfigPath();
+
+/// FNV-1a (64 bit) of a file's bytes, 0 when it cannot be read: names the description a run
+/// used (HEXAPOD_GAIT_CONFIG), stable across builds and machines.
+int64_t FileHash(const std::string& path);
 
 }  // namespace hexapod

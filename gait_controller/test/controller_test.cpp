@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -151,6 +152,46 @@ TEST(ControllerTest, TouchdownConfirmationTrustsTheRobotOverATwinSimulator) {
   EXPECT_EQ(TouchdownWaits(/*sim*/ 3, /*hw*/ 0), 0);
   // No measurement at all: the paper's fixed timing.
   EXPECT_EQ(TouchdownWaits(-1, -1), 0);
+}
+
+TEST(ControllerTest, SettingsMessageRoundTripsAndBadValuesAreRefused) {
+  ControllerConfig a = ControllerConfig::FromDescription(Robot());
+  a.core.ik_mode = IkMode::kOpenLoop;
+  a.core.recentre = false;
+  a.core.touchdown_timeout_ticks = 3;
+  a.core.touchdown_tolerance_m = 0.002;
+  a.deadman_ticks = 7;
+  a.startup_window_ticks = 4;
+  a.auto_stand = true;
+  const gait_config_t m = ConfigMessage(a);
+  ControllerConfig b = ControllerConfig::FromDescription(Robot());
+  std::string why;
+  ASSERT_TRUE(ApplyConfigMessage(m, &b, &why)) << why;
+  EXPECT_EQ(ConfigMessage(b).ik_mode, m.ik_mode);
+  EXPECT_EQ(b.core.ik_mode, IkMode::kOpenLoop);
+  EXPECT_FALSE(b.core.recentre);
+  EXPECT_EQ(b.core.touchdown_timeout_ticks, 3);
+  EXPECT_EQ(b.core.touchdown_tolerance_m, 0.002);
+  EXPECT_EQ(b.deadman_ticks, 7);
+  EXPECT_EQ(b.startup_window_ticks, 4);
+  EXPECT_TRUE(b.auto_stand);
+  for (auto spoil : std::vector<std::function<void(gait_config_t&)>>{
+           [](gait_config_t& x) { x.touchdown_tolerance_m = std::nan(""); },
+           [](gait_config_t& x) { x.touchdown_timeout_ticks = -1; },
+           [](gait_config_t& x) { x.deadman_ticks = 0; },
+           [](gait_config_t& x) { x.ik_mode = 9; },
+           [](gait_config_t& x) { x.control_rate_hz = 0; },
+           [](gait_config_t& x) { x.recentre_step_fraction = -1; }}) {
+    gait_config_t bad = m;
+    spoil(bad);
+    ControllerConfig c = ControllerConfig::FromDescription(Robot());
+    const ControllerConfig before = c;
+    why.clear();
+    EXPECT_FALSE(ApplyConfigMessage(bad, &c, &why));
+    EXPECT_FALSE(why.empty());
+    EXPECT_EQ(c.deadman_ticks, before.deadman_ticks);  // unchanged
+    EXPECT_EQ(c.core.recentre, before.core.recentre);
+  }
 }
 
 TEST(ControllerTest, DeadmanStopsWalkingAndNeedsANeutralCommandToResume) {

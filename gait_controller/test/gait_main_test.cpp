@@ -19,6 +19,7 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
+#include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
@@ -179,7 +180,8 @@ TEST(GaitMainTest, HelpDocumentsEveryFlagAndBadInputFails) {
   std::string out;
   EXPECT_EQ(RunCommand(kBin + " --help", &out), 0);
   for (const char* flag : {"--lcm-url", "--config", "--rate", "--lockstep", "--auto-stand",
-                           "--deadman", "--startup-window", "--ik-mode"})
+                           "--deadman", "--startup-window", "--ik-mode", "--touchdown-timeout",
+                           "--touchdown-tolerance", "--no-recentre"})
     EXPECT_NE(out.find(flag), std::string::npos) << flag;
   out.clear();
   EXPECT_NE(RunCommand(kBin + " --bogus", &out), 0);
@@ -189,6 +191,36 @@ TEST(GaitMainTest, HelpDocumentsEveryFlagAndBadInputFails) {
   EXPECT_NE(out.find("/nonexistent.toml"), std::string::npos) << out;
   out.clear();
   EXPECT_NE(RunCommand(kBin + " --rate -5", &out), 0);
+}
+
+TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
+  // What replay needs is on the bus: the flags as given, first at tick 0, then every 50.
+  Bus b;
+  std::vector<gait_config_t> configs;
+  struct Sink {
+    std::vector<gait_config_t>* out;
+    void On(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      gait_config_t m;
+      if (bus::SafeDecode(rbuf, &m) == bus::DecodeStatus::kOk) out->push_back(m);
+    }
+  } sink{&configs};
+  b.lcm->subscribe(channels::kGaitConfig, &Sink::On, &sink);
+  Process p({"--ik-mode", "open", "--no-recentre", "--touchdown-timeout", "0.1", "--deadman",
+             "0.3", "--auto-stand"});
+  ASSERT_TRUE(b.PumpUntil([&] { return configs.size() >= 2; }, 5000));
+  const gait_config_t& c = configs.front();
+  EXPECT_EQ(c.tick, 0);
+  EXPECT_EQ(configs[1].tick, 50);
+  EXPECT_EQ(c.ik_mode, gait_config_t::IK_OPEN_LOOP);
+  EXPECT_FALSE(c.recentre);
+  EXPECT_EQ(c.touchdown_timeout_ticks, 5);
+  EXPECT_EQ(c.deadman_ticks, 15);
+  EXPECT_TRUE(c.auto_stand);
+  EXPECT_FALSE(c.lockstep);
+  EXPECT_DOUBLE_EQ(c.control_rate_hz, 50.0);
+  EXPECT_EQ(c.description_path, DefaultConfigPath());
+  EXPECT_EQ(c.description_hash, FileHash(DefaultConfigPath()));
+  EXPECT_NE(c.description_hash, 0);
 }
 
 TEST(GaitMainTest, WalksThenDeadmanStopsWithAllFeetDown) {

@@ -26,7 +26,11 @@ class GoldenLogTest : public ::testing::TestWithParam<std::string> {
 
 TEST_P(GoldenLogTest, ReplaysBitForBit) {
   ASSERT_TRUE(std::filesystem::exists(Path())) << Path();
-  const ReplayResult r = Replay(Path(), robot_, DefaultReplayConfig(robot_), {});
+  // With the settings the log records (HEXAPOD_GAIT_CONFIG), as `hexapod-log replay` does.
+  RobotDescription robot = robot_;
+  const RecordedSettings settings = RecordedConfig(Path(), &robot, 0);
+  EXPECT_TRUE(settings.from_log) << settings.warning;
+  const ReplayResult r = Replay(Path(), robot, settings.config, {});
   EXPECT_TRUE(r.ok()) << FormatReplay(r);
   EXPECT_GT(r.commands, 100);
   EXPECT_EQ(r.identical, r.commands);
@@ -51,8 +55,9 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
   ASSERT_GE(flip_at, 0);
   bytes[flip_at] ^= 0x01;
   testing::WriteBytes(dir.File("flipped.lcmlog"), bytes);
-  const ReplayResult r =
-      Replay(dir.File("flipped.lcmlog"), robot_, DefaultReplayConfig(robot_), {});
+  RobotDescription robot = robot_;
+  const RecordedSettings settings = RecordedConfig(dir.File("flipped.lcmlog"), &robot, 0);
+  const ReplayResult r = Replay(dir.File("flipped.lcmlog"), robot, settings.config, {});
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.diverged, 1);
   ASSERT_TRUE(r.first.has_value());
@@ -63,8 +68,26 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
 
 INSTANTIATE_TEST_SUITE_P(TestsData, GoldenLogTest,
                          ::testing::Values("walk_straight", "turn", "body_manipulation",
-                                           "direction_change", "deadman", "wall_clock"),
+                                           "direction_change", "deadman", "wall_clock",
+                                           "paper_flags"),
                          [](const auto& info) { return info.param; });
+
+TEST(GoldenLogNegativeTest, TheSettingsComeFromTheLog) {
+  // paper_flags was recorded with hexapod-gait --ik-mode open --no-recentre
+  // --touchdown-timeout 0: the log says so, and hexapod-gait's defaults do not replay it.
+  const std::string path = kData + "paper_flags.lcmlog";
+  RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  const RecordedSettings s = RecordedConfig(path, &robot, 0);
+  ASSERT_TRUE(s.from_log);
+  EXPECT_EQ(s.config.core.ik_mode, gait::IkMode::kOpenLoop);
+  EXPECT_FALSE(s.config.core.recentre);
+  EXPECT_EQ(s.config.core.touchdown_timeout_ticks, 0);
+  EXPECT_TRUE(s.message->lockstep);
+  EXPECT_EQ(s.message->description_hash, FileHash(HEXAPOD_DEFAULT_CONFIG));
+  const ReplayResult r = Replay(path, robot, DefaultReplayConfig(robot), {});
+  EXPECT_FALSE(r.ok());
+  EXPECT_GT(r.diverged, 0);
+}
 
 TEST(GoldenLogNegativeTest, ChangedGaitParameterIsADivergence) {
   RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
