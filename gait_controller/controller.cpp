@@ -69,7 +69,14 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
     if (why) *why = "ik_mode " + std::to_string(m.ik_mode);
     return false;
   }
-  c.core.control_rate_hz = m.control_rate_hz;
+  if (m.control_rate_hz != c.core.control_rate_hz) {
+    // The rate-derived settings (servo step, stand-up ticks) come from the description at
+    // the config's rate: build the config at the recorded rate first.
+    if (why)
+      *why = "recorded at " + std::to_string(m.control_rate_hz) + " Hz, config built for " +
+             std::to_string(c.core.control_rate_hz) + " Hz";
+    return false;
+  }
   c.core.ik_mode = m.ik_mode == gait_config_t::IK_OPEN_LOOP ? IkMode::kOpenLoop : IkMode::kClosedLoop;
   c.deadman_ticks = m.deadman_ticks;
   c.startup_window_ticks = m.startup_window_ticks;
@@ -309,6 +316,14 @@ joint_cmd_t Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
   out.teleop_utime = have_recorded_ ? recorded_.utime : 0;
   out.teleop_sender = have_recorded_ ? recorded_.sender : "";
   out.state_tick = state_tick;
+  // Which joint states it had received: replay feeds exactly those (a state that reached the
+  // logger before this command may have reached the controller only after its tick).
+  auto last_seq = [this](int8_t source) {
+    auto it = state_seq_.find(source);
+    return it == state_seq_.end() ? int64_t{-1} : it->second;
+  };
+  out.sim_state_seq = last_seq(joint_state_t::SOURCE_SIM);
+  out.hw_state_seq = last_seq(joint_state_t::SOURCE_HARDWARE);
   out.torque_enable = true;
 
   if (!started_) {
@@ -439,7 +454,7 @@ gait_status_t Controller::Status() const {
   s.stride_m = core_.gait().stride_m;
   s.foot_height_m = core_.gait().foot_height_m;
   s.saturation_count = core_.saturation_count();
-  s.awaiting_touchdown = core_.awaiting_touchdown();
+  s.awaiting_touchdown = !estop_ && core_.awaiting_touchdown();  // the core does not step in e-stop
   s.touchdown_wait_count = core_.touchdown_wait_count();
   s.touchdown_timeout_count = core_.touchdown_timeout_count();
   s.deadman = deadman_;

@@ -69,8 +69,10 @@ struct ControllerConfig {
 /// lockstep are the caller's to fill).
 gait_config_t ConfigMessage(const ControllerConfig& config);
 /// The settings a HEXAPOD_GAIT_CONFIG message names, applied over *config (the rest, e.g. the
-/// gait and rate limits, comes from the description). Returns false, leaving *config as it
-/// was, and says why when a value is out of range.
+/// gait and rate limits, comes from the description). *config must have been built for the
+/// message's control rate (FromDescription with gait.control_rate_hz set to it). Returns
+/// false, leaving *config as it was, and says why when a value is out of range or the rate
+/// differs.
 bool ApplyConfigMessage(const gait_config_t& msg, ControllerConfig* config, std::string* why);
 
 class Controller {

@@ -11,7 +11,10 @@
 //      yaw rate turning the feet along arcs about the body centre;
 //   3. differential IK per leg (diff_ik.h): closed loop (D = target - FK(theta)) or the
 //      paper's open loop (D = Eq. 3's increment, integrated by Eq. 2).
-// One tick is one sub-step: a swing lasts k_max + 1 ticks.
+// One tick is one sub-step: a swing lasts k_max + 1 ticks, plus any ticks it waits for its
+// feet to be measured down (touch-down confirmation). The yaw turned per swing is the yaw
+// rate times k_max + 1 ticks, so waits lower the effective turning rate as they lower the
+// walking speed.
 //
 // Modes: resting (body on the ground) -> standing up (raise the body with the feet planted,
 // then re-place the feet pair by pair with an Eq. 4 swing to the home stance) -> standing

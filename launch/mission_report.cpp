@@ -56,9 +56,8 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
 }
 
 void MissionReporter::OnStatus(const gait_status_t& s) {
-  if (have_status_ && status_.walking && s.phase != status_.phase &&
-      s.gait_name == status_.gait_name)
-    ++report_.walking_swings;
+  // A swing ended: the phase moved on (also when a pending gait change then reset it to 0).
+  if (have_status_ && status_.walking && s.phase != status_.phase) ++report_.walking_swings;
   status_ = s;
   have_status_ = true;
   report_.touchdown_wait_ticks = s.touchdown_wait_count;

@@ -146,7 +146,7 @@ int Main(int argc, char** argv) {
   ReplayOptions replay_options;
   double replay_rate = 0;
   std::string ik_mode;
-  bool auto_stand = false, no_recentre = false;
+  bool auto_stand = false, recentre = true;
   double deadman_s = 0.5;
   double startup_window_s = 0.5;
   double touchdown_timeout_s = 0.2, touchdown_tolerance_m = 0.001;
@@ -169,18 +169,21 @@ int Main(int argc, char** argv) {
                      "(to update a golden log on purpose)");
   replay
       ->add_option("--rate", replay_rate,
-                   "Control rate of the recorded run, Hz (default: from the commands' period_s)")
+                   "Control rate of the recorded run, Hz (default: the log's HEXAPOD_GAIT_CONFIG, "
+                   "else the commands' period_s)")
       ->check(CLI::PositiveNumber);
   replay->add_option("--ik-mode", ik_mode, "closed (default) or open, as hexapod-gait ran")
       ->check(CLI::IsMember({"closed", "open"}));
-  replay->add_flag("--auto-stand", auto_stand, "The recorded run stood up without a request");
+  replay->add_flag("--auto-stand,!--no-auto-stand", auto_stand,
+                   "The recorded run stood up without a request (or not)");
   replay->add_option("--deadman", deadman_s, "Deadman timeout of the recorded run, s")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   replay->add_option("--startup-window", startup_window_s, "Start-up window of the recorded run, s")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  replay->add_flag("--no-recentre", no_recentre, "The recorded run did not re-centre the stance");
+  replay->add_flag("--recentre,!--no-recentre", recentre,
+                   "The recorded run re-centred the stance (or not)");
   replay->add_option("--touchdown-timeout", touchdown_timeout_s,
                      "Touch-down timeout of the recorded run, s (0: it did not wait)")
       ->capture_default_str()
@@ -258,7 +261,7 @@ int Main(int argc, char** argv) {
       cfg.core.touchdown_timeout_ticks = std::max(0, ticks(touchdown_timeout_s));
     if (!logged || replay->count("--touchdown-tolerance"))
       cfg.core.touchdown_tolerance_m = touchdown_tolerance_m;
-    if (replay->count("--no-recentre")) cfg.core.recentre = false;
+    if (replay->count("--recentre")) cfg.core.recentre = recentre;
     const auto start = std::chrono::steady_clock::now();
     const ReplayResult result = Replay(replay_log, robot, cfg, replay_options);
     const double cpu_s =

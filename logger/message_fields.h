@@ -124,6 +124,8 @@ void VisitFields(const joint_cmd_t& m, V& v) {
   v.Field("teleop_utime", m.teleop_utime);
   v.Field("teleop_sender", m.teleop_sender);
   v.Field("state_tick", m.state_tick);
+  v.Field("sim_state_seq", m.sim_state_seq);
+  v.Field("hw_state_seq", m.hw_state_seq);
   v.Field("position", m.position);
   v.Bool("torque_enable", m.torque_enable);
 }

@@ -163,7 +163,9 @@ RecordedSettings RecordedConfig(const std::string& path, RobotDescription* robot
   out.config = DefaultReplayConfig(*robot);
   if (out.message) {
     std::string why;
-    out.from_log = gait::ApplyConfigMessage(*out.message, &out.config, &why);
+    gait_config_t m = *out.message;
+    m.control_rate_hz = out.config.core.control_rate_hz;  // a forced rate wins
+    out.from_log = gait::ApplyConfigMessage(m, &out.config, &why);
     if (!out.from_log)
       out.warning = "the log's " + std::string(channels::kGaitConfig) + " is unusable (" + why +
                     "): hexapod-gait's defaults instead";
@@ -231,12 +233,18 @@ ReplayResult Replay(const std::string& path, const RobotDescription& robot,
   std::map<int64_t, std::vector<uint8_t>> status_by_tick;
   int64_t previous_tick = 0;
 
+  std::vector<bool> state_fed(states.size(), false);
   auto feed_states_until = [&](auto done) {
     while (state_next < states.size() && !done(states[state_next])) {
-      controller.OnJointState(states[state_next++].msg);
-      ++result.states_fed;
+      if (!state_fed[state_next]) {
+        controller.OnJointState(states[state_next].msg);
+        state_fed[state_next] = true;
+        ++result.states_fed;
+      }
+      ++state_next;
     }
   };
+
 
   // Start-up. hexapod-gait publishes a gait status every tick, started or not, and joint
   // commands only once started. The statuses logged before the first command therefore
@@ -323,13 +331,20 @@ ReplayResult Replay(const std::string& path, const RobotDescription& robot,
     // Joint states.
     if (logged.state_tick >= 0) {
       bool found = false;
-      for (size_t i = state_next; i < states.size() && !found; ++i) {
-        found = states[i].msg.tick == logged.state_tick;
-      }
+      // The simulator's state of that tick (a hardware state may carry the same tick number).
+      auto is_it = [&](size_t i) {
+        return states[i].msg.tick == logged.state_tick &&
+               states[i].msg.source == joint_state_t::SOURCE_SIM;
+      };
+      for (size_t i = state_next; i < states.size() && !found; ++i) found = is_it(i);
       while (found && state_next < states.size()) {
-        const bool last = states[state_next].msg.tick == logged.state_tick;
-        controller.OnJointState(states[state_next++].msg);
-        ++result.states_fed;
+        const bool last = is_it(state_next);
+        if (!state_fed[state_next]) {
+          controller.OnJointState(states[state_next].msg);
+          state_fed[state_next] = true;
+          ++result.states_fed;
+        }
+        ++state_next;
         if (last) break;
       }
       if (!found) {
@@ -338,7 +353,22 @@ ReplayResult Replay(const std::string& path, const RobotDescription& robot,
                                   " named by the command is not in the log (lost?)");
       }
     } else {
-      feed_states_until([&](const Indexed<joint_state_t>& s) { return s.index > cmds[c].index; });
+      // Wall clock: the states the command says the controller had received (per source, by
+      // seq), in log order; a state logged before the command but received by the controller
+      // after its tick waits for the next one. Others (a bad source) go in log order.
+      auto received = [&](size_t i) {
+        const joint_state_t& s = states[i].msg;
+        if (s.source == joint_state_t::SOURCE_SIM) return s.seq <= logged.sim_state_seq;
+        if (s.source == joint_state_t::SOURCE_HARDWARE) return s.seq <= logged.hw_state_seq;
+        return states[i].index < cmds[c].index;
+      };
+      for (size_t i = state_next; i < states.size(); ++i) {
+        if (state_fed[i] || !received(i)) continue;
+        controller.OnJointState(states[i].msg);
+        state_fed[i] = true;
+        ++result.states_fed;
+      }
+      while (state_next < states.size() && state_fed[state_next]) ++state_next;
     }
     // Start-up from rest, without statuses: the unpublished ticks of the start-up window.
     if (c == 0 && !startup_from_status && result.states_fed == 0) {

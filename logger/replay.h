@@ -10,11 +10,10 @@
 //   Messages that the controller ignored (another sender, old seq, invalid) only change its
 //   reject counters, so their exact position does not matter for the joint commands.
 // - joint states: in lockstep (state_tick >= 0) the logged HEXAPOD_JOINT_STATE up to and
-//   including the one with tick == state_tick; otherwise those logged before the command
-//   (log order; the controller uses measured joints to start, to resume after an e-stop and
-//   to confirm touch-downs, so a wall-clock replay is exact when the logger received the
-//   states in the order the controller did: it does on one machine's loopback, where both
-//   read the same multicast stream).
+//   including the simulator's with tick == state_tick; on the wall clock exactly those the
+//   command says the controller had received (sim_state_seq, hw_state_seq: per source, by
+//   seq), in log order (a state may reach the logger before a command and the controller
+//   only after that tick).
 // - settings: `hexapod-log replay` takes them from the log's HEXAPOD_GAIT_CONFIG when it has
 //   one (LoggedGaitConfig), so a run made with non-default flags replays without them.
 // - start-up: the controller publishes joint commands only once started, but a gait status

@@ -9,6 +9,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
+args=("$@")  # kept for the re-run inside the namespace (the loop below consumes them)
 build=build
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
 ctest_args=()
@@ -28,7 +29,7 @@ if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   # Re-run this script inside the private namespace; the tests that open LCM add one more
   # namespace of their own each (see cmake/HexapodTesting.cmake).
   export HEXAPOD_IN_NETNS=1
-  exec tools/netns-run "$0" "$@"
+  exec tools/netns-run "$0" "${args[@]}"
 fi
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0

@@ -99,7 +99,8 @@ TEST_F(ExportTest, JsonLinesHoldChannelLogTimeAndEveryFieldByName) {
     for (const auto& item : j.items()) keys.push_back(item.key());
     EXPECT_EQ(keys, (std::vector<std::string>{"channel", "log_utime", "utime", "tick", "period_s",
                                               "teleop_seq", "teleop_utime", "teleop_sender",
-                                              "state_tick", "position", "torque_enable"}));
+                                              "state_tick", "sim_state_seq", "hw_state_seq", "position",
+                                              "torque_enable"}));
     EXPECT_EQ(j["channel"], channels::kJointCmd);
     EXPECT_EQ(j["log_utime"], 100 + t);
     EXPECT_EQ(j["tick"], t);
@@ -139,12 +140,13 @@ TEST_F(ExportTest, CsvFlattensArraysWithIndices) {
   ASSERT_EQ(lines.size(), 4u);
   // The sender holds a comma and quotes: quoted CSV; check the header and numbers only.
   EXPECT_EQ(lines[0].rfind("channel,log_utime,utime,tick,period_s,teleop_seq,teleop_utime,"
-                           "teleop_sender,state_tick,position_0,position_1,",
+                           "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_0,"
+                           "position_1,",
                            0),
             0u)
       << lines[0];
   EXPECT_NE(lines[0].find(",position_17,torque_enable"), std::string::npos);
-  EXPECT_EQ(Split(lines[0]).size(), 2u + 7u + 18u + 1u);
+  EXPECT_EQ(Split(lines[0]).size(), 2u + 9u + 18u + 1u);
   EXPECT_NE(lines[1].find(",\"pad, \"\"one\"\"\","), std::string::npos) << lines[1];
   EXPECT_EQ(lines[2].rfind("HEXAPOD_JOINT_CMD,101,5010000,1,0.01,41,", 0), 0u) << lines[2];
   EXPECT_EQ(lines[2].substr(lines[2].size() - 5), ",true");

@@ -43,6 +43,14 @@ set -e
 "$bin/hexapod-log" replay "$src/tests/data/walk_straight.lcmlog" --touchdown-timeout 0.2 \
   --touchdown-tolerance 0.001 >/dev/null || fail "explicit default touch-down settings diverge"
 
+# paper_flags was recorded with non-default flags: it replays with none (the settings are in
+# its HEXAPOD_GAIT_CONFIG), and a flag given here overrides the log's value.
+out=$("$bin/hexapod-log" replay "$src/tests/data/paper_flags.lcmlog") || fail "paper_flags: $out"
+grep -q "settings: from the log's HEXAPOD_GAIT_CONFIG" <<<"$out" || fail "settings not from the log: $out"
+if "$bin/hexapod-log" replay "$src/tests/data/paper_flags.lcmlog" --recentre >/dev/null; then
+  fail "--recentre did not override the log's recentre = false"
+fi
+
 if "$bin/hexapod-log" replay "$src/tests/data/turn.lcmlog" --tolerance -1 2>/dev/null; then
   fail "negative tolerance accepted"
 fi

@@ -235,5 +235,48 @@ TEST(ReplayStartupTest, WallClockTeleopLoggedBeforeTheControllerRanIsNotFed) {
   EXPECT_EQ(r.teleop_skipped, 25);
 }
 
+TEST(ReplayWallClockTest, AStateLoggedBeforeACommandButReceivedAfterItsTickWaitsForTheNext) {
+  // On the wall clock a servo state can reach the logger before the controller's command of
+  // a tick and the controller only after that tick (it was busy ticking). The states drive
+  // touch-down confirmation, so replay must feed what the command says the controller had
+  // received (hw_state_seq), not what the log holds before it. Here every state is logged
+  // before the command it came after; the servo lags the commands by three ticks, so swings
+  // wait for their feet and the exact state matters.
+  const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  const gait::ControllerConfig config = DefaultReplayConfig(robot);
+  gait::Controller c(robot, config);
+  std::vector<RawEvent> log;
+  const int64_t t0 = 1'700'000'000'000'000;
+  joint_state_t state = testing::HomeState(robot, 0, -1, t0);
+  state.source = joint_state_t::SOURCE_HARDWARE;
+  log.push_back(testing::Encode(t0, channels::kJointState, state));
+  c.OnJointState(state);
+  std::vector<joint_cmd_t> sent;
+  int64_t seq = 0, waits = 0;
+  for (int64_t tick = 0; tick < 150; ++tick) {
+    const int64_t now = t0 + 20000 + tick * 20000;
+    const teleop_cmd_t m = testing::Teleop("pad", seq++, now - 500, tick < 3 ? 0 : 0.04, 0, 0);
+    log.push_back(testing::Encode(now - 400, channels::kTeleop, m));
+    c.OnTeleop(m);
+    const joint_cmd_t cmd = c.Tick(tick, now, -1);
+    sent.push_back(cmd);
+    waits = c.Status().touchdown_wait_count;
+    // The servo's state after this tick: the command of three ticks ago.
+    const joint_cmd_t& lagged = sent[sent.size() > 3 ? sent.size() - 4 : 0];
+    state.seq = tick + 1;
+    state.utime = now + 50;
+    for (int j = 0; j < kNumJoints; ++j) state.position[j] = lagged.position[j];
+    log.push_back(testing::Encode(now + 50, channels::kJointState, state));  // logged first,
+    log.push_back(testing::Encode(now + 100, channels::kJointCmd, cmd));     // then the command
+    c.OnJointState(state);  // the controller gets it after its tick
+  }
+  ASSERT_GT(waits, 0) << "no touch-down waits: the test does not exercise the states";
+  testing::TempDir dir;
+  testing::WriteLog(dir.File("race.lcmlog"), log);
+  const ReplayResult r = Replay(dir.File("race.lcmlog"), robot, config, {});
+  EXPECT_TRUE(r.ok()) << FormatReplay(r);
+  EXPECT_EQ(r.identical, 150);
+}
+
 }  // namespace
 }  // namespace hexapod::logger
