@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -96,35 +97,32 @@ int main(int argc, char** argv) {
     edit(c);
     variants.push_back({std::move(name), c});
   };
+  // QuickStep over every combination of rate, iterations, global CFM and ERP.
+  auto quick_sweep = [&](std::initializer_list<double> rates, std::initializer_list<int> its,
+                         std::initializer_list<double> cfms, std::initializer_list<double> erps) {
+    for (double rate : rates)
+      for (int it : its)
+        for (double cfm : cfms)
+          for (double erp : erps) {
+            char name[64];
+            std::snprintf(name, sizeof name, "quick %4.0fHz it=%d cfm=%.0e erp=%.1f", rate, it,
+                          cfm, erp);
+            add(name, [=](SimConfig& c) {
+              c.stepper = Stepper::kQuickStep;
+              c.physics_rate_hz = rate;
+              c.quickstep_iterations = it;
+              c.cfm = cfm;
+              c.erp = erp;
+            });
+          }
+  };
   const char* sweep = std::getenv("SWEEP");
   if (sweep && std::string(sweep) == "cfm") {
     // QuickStep at 1 kHz with few iterations: does softening the constraints (global CFM,
     // joints and servo motors) buy convergence? ODE's header suggests "Increase CFM".
-    for (int it : {5, 8, 10, 15})
-      for (double cfm : {1e-9, 1e-5, 1e-4, 1e-3})
-        for (double erp : {0.2, 0.5}) {
-          char name[64];
-          std::snprintf(name, sizeof name, "quick it=%d cfm=%.0e erp=%.1f", it, cfm, erp);
-          add(name, [=](SimConfig& c) {
-            c.stepper = Stepper::kQuickStep;
-            c.quickstep_iterations = it;
-            c.cfm = cfm;
-            c.erp = erp;
-          });
-        }
+    quick_sweep({1000.0}, {5, 8, 10, 15}, {1e-9, 1e-5, 1e-4, 1e-3}, {0.2, 0.5});
   } else if (sweep) {
-    for (double rate : {250.0, 500.0, 1000.0})
-      for (int it : {10, 20, 30})
-        for (double erp : {0.2, 0.8}) {
-          char name[64];
-          std::snprintf(name, sizeof name, "quick %4.0fHz it=%d erp=%.1f", rate, it, erp);
-          add(name, [=](SimConfig& c) {
-            c.stepper = Stepper::kQuickStep;
-            c.physics_rate_hz = rate;
-            c.quickstep_iterations = it;
-            c.erp = erp;
-          });
-        }
+    quick_sweep({250.0, 500.0, 1000.0}, {10, 20, 30}, {SimConfig{}.cfm}, {0.2, 0.8});
     for (double rate : {100.0, 250.0}) {
       char name[64];
       std::snprintf(name, sizeof name, "step %4.0fHz", rate);
