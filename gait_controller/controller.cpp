@@ -39,11 +39,6 @@ ControllerConfig ControllerConfig::FromDescription(const RobotDescription& robot
   return c;
 }
 
-void ControllerConfig::SetTouchdown(double timeout_s, double tolerance_m) {
-  core.touchdown_timeout_ticks = std::max(0, static_cast<int>(std::lround(timeout_s * core.control_rate_hz)));
-  core.touchdown_tolerance_m = tolerance_m;
-}
-
 gait_config_t ConfigMessage(const ControllerConfig& c) {
   gait_config_t m{};
   m.control_rate_hz = c.core.control_rate_hz;
@@ -95,10 +90,27 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
   return true;
 }
 
+namespace {
+int TicksOf(double seconds, double rate_hz) {
+  return static_cast<int>(std::lround(seconds * rate_hz));
+}
+}  // namespace
+
+void ControllerConfig::SetDeadman(double seconds) {
+  deadman_ticks = std::max(1, TicksOf(seconds, core.control_rate_hz));
+}
+
+void ControllerConfig::SetStartupWindow(double seconds) {
+  startup_window_ticks = std::max(0, TicksOf(seconds, core.control_rate_hz));
+}
+
+void ControllerConfig::SetTouchdownTimeout(double seconds) {
+  core.touchdown_timeout_ticks = std::max(0, TicksOf(seconds, core.control_rate_hz));
+}
+
 void ControllerConfig::SetTimeouts(double deadman_s, double startup_window_s) {
-  deadman_ticks = std::max(1, static_cast<int>(std::lround(deadman_s * core.control_rate_hz)));
-  startup_window_ticks =
-      std::max(0, static_cast<int>(std::lround(startup_window_s * core.control_rate_hz)));
+  SetDeadman(deadman_s);
+  SetStartupWindow(startup_window_s);
 }
 
 void ControllerConfig::Validate() const {
@@ -242,13 +254,9 @@ void Controller::OnJointState(const joint_state_t& m) {
     for (int j = 0; j < 3; ++j) measured_[i][j] = m.position[JointIndex(i, j)];
   have_state_ = true;
   state_seen_tick_ = last_tick_ + 1;
-  if (m.source == joint_state_t::SOURCE_HARDWARE) {
-    measured_hw_ = measured_;
-    hw_seen_tick_ = state_seen_tick_;
-  } else {
-    measured_sim_ = measured_;
-    sim_seen_tick_ = state_seen_tick_;
-  }
+  SourceState& source = m.source == joint_state_t::SOURCE_HARDWARE ? hw_ : sim_;
+  source.q = measured_;
+  source.seen_tick = state_seen_tick_;
 }
 
 void Controller::OnImu(const imu_t& m) {
@@ -381,9 +389,7 @@ joint_cmd_t Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
     // Touch-down confirmation uses a measured pose only while it is fresh: the state of this
     // tick (lockstep) or of the last two periods (wall clock); the real robot's when it has
     // one, so that a twin simulator beside it does not decide when the robot steps.
-    const bool hw_fresh = hw_seen_tick_ >= 0 && tick - hw_seen_tick_ <= 2;
-    const bool sim_fresh = sim_seen_tick_ >= 0 && tick - sim_seen_tick_ <= 2;
-    core_.SetMeasured(hw_fresh ? &measured_hw_ : sim_fresh ? &measured_sim_ : nullptr);
+    core_.SetMeasured(hw_.FreshAt(tick) ? &hw_.q : sim_.FreshAt(tick) ? &sim_.q : nullptr);
     core_.Step(move ? MotionOf(active_) : MotionCommand{});
     if (deadman_) {
       if (released_)

@@ -57,10 +57,13 @@ struct ControllerConfig {
   /// Rate, gait, stand duration and servo step from the description; deadman and start-up
   /// window 0.5 s each.
   static ControllerConfig FromDescription(const RobotDescription& robot);
-  /// Sets deadman_ticks and startup_window_ticks from seconds at the core's rate.
+  /// Set the tick counts from seconds at the core's rate: the deadman (at least one tick),
+  /// the start-up window, the touch-down timeout (0 = never wait); SetTimeouts does the first
+  /// two.
+  void SetDeadman(double seconds);
+  void SetStartupWindow(double seconds);
+  void SetTouchdownTimeout(double seconds);
   void SetTimeouts(double deadman_s, double startup_window_s);
-  /// Sets the core's touch-down confirmation: timeout in seconds (0 = off), tolerance in m.
-  void SetTouchdown(double timeout_s, double tolerance_m);
   /// Throws std::invalid_argument naming the field.
   void Validate() const;
 };
@@ -142,8 +145,12 @@ class Controller {
   bool have_state_ = false;
   JointArray measured_{};
   int64_t state_seen_tick_ = -1;
-  JointArray measured_hw_{}, measured_sim_{};
-  int64_t hw_seen_tick_ = -1, sim_seen_tick_ = -1;
+  struct SourceState {
+    JointArray q{};
+    int64_t seen_tick = -1;  // controller tick at which it arrived (-1: never)
+    bool FreshAt(int64_t tick) const { return seen_tick >= 0 && tick - seen_tick <= 2; }
+  };
+  SourceState hw_, sim_;
   std::map<int, int64_t> state_seq_;  // per source
   int64_t imu_seq_ = -1;
 

@@ -12,6 +12,8 @@ namespace {
 
 double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
+constexpr const char* kAwaitingTouchdown = "waiting for the feet to touch down";
+
 // Smooth 0 -> 1 with zero velocity at both ends (cubic smoothstep); s(1) == 1 exactly.
 double Smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -59,9 +61,8 @@ GaitCoreConfig GaitCoreConfig::FromDescription(const RobotDescription& robot) {
   c.ik.max_joint_step_rad = robot.servo.no_load_speed_rad_s / c.control_rate_hz;
   // The joint-space ramp runs at a quarter of the servo's speed: it moves an unloaded leg.
   c.ramp_step_rad = 0.25 * c.ik.max_joint_step_rad;
-  // Wait up to 0.2 s for a late touch-down: four servo time constants at the XL430's default
-  // position gain (gait_controller/README.md, "Touch-down confirmation").
-  c.touchdown_timeout_ticks = std::max(1, static_cast<int>(std::lround(0.2 * c.control_rate_hz)));
+  c.touchdown_timeout_ticks =
+      std::max(1, static_cast<int>(std::lround(kDefaultTouchdownTimeoutS * c.control_rate_hz)));
   return c;
 }
 
@@ -496,7 +497,7 @@ void GaitCore::Step(const MotionCommand& command) {
     case Mode::kStandingUp:
     case Mode::kSittingDown:
       if (awaiting_touchdown_) {
-        activity_ = "waiting for the feet to touch down";
+        activity_ = kAwaitingTouchdown;
       } else if (SequenceStep(command)) {
         mode_ = mode_ == Mode::kStandingUp ? Mode::kStanding : Mode::kResting;
         activity_ = mode_ == Mode::kStanding ? "" : "resting";
@@ -504,7 +505,7 @@ void GaitCore::Step(const MotionCommand& command) {
       }
       break;
     case Mode::kStanding:
-      activity_ = awaiting_touchdown_ ? "waiting for the feet to touch down" : "";
+      activity_ = awaiting_touchdown_ ? kAwaitingTouchdown : "";
       ApplyPendingGait();
       BodyStep(command, /*to_neutral=*/false);
       if (!awaiting_touchdown_) WalkStep(command, /*allow_start=*/true);

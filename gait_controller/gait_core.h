@@ -74,6 +74,11 @@ struct GaitParams {
   int k_max = 10;                 // sub-steps per swing are k = 0..k_max (>= 1)
 };
 
+/// Touch-down confirmation defaults: wait up to 0.2 s (four servo time constants at the
+/// XL430's default position gain, gait_controller/README.md) for feet within 1 mm.
+inline constexpr double kDefaultTouchdownTimeoutS = 0.2;
+inline constexpr double kDefaultTouchdownToleranceM = 0.001;
+
 struct GaitCoreConfig {
   double control_rate_hz = 50;  // ticks per second (> 0)
   IkMode ik_mode = IkMode::kClosedLoop;
@@ -89,8 +94,8 @@ struct GaitCoreConfig {
   /// measured stance feet (MeasuredClearance), or after `touchdown_timeout_ticks` ticks of
   /// waiting (0: never wait, the paper's fixed timing). Until then the swing's feet count as lifted and the next swing does not
   /// start; body manipulation goes on. Without a fresh measurement it does not wait.
-  int touchdown_timeout_ticks = 10;
-  double touchdown_tolerance_m = 0.001;
+  int touchdown_timeout_ticks = 10;  // FromDescription: kDefaultTouchdownTimeoutS at the rate
+  double touchdown_tolerance_m = kDefaultTouchdownToleranceM;
   /// Stance re-centring. Table II moves every foot relative to where it is, so a changing walk
   /// vector or yaw rate leaves the stance wherever the changes put it: it random-walks away
   /// from home until the joints saturate (measured: 0.2 m in 40 s of a stick moved every

@@ -108,8 +108,9 @@ int main(int argc, char** argv) {
       "time, "
       "e-stop, validation with reject counters. See gait_controller/README.md."};
   std::string lcm_url, config = DefaultConfigPath(), ik_mode = "closed";
-  double rate = 0, deadman_s = 0.5, startup_s = 0.5, touchdown_timeout_s = 0.2,
-         touchdown_tolerance_m = 0.001;
+  double rate = 0, deadman_s = 0.5, startup_s = 0.5,
+         touchdown_timeout_s = gait::kDefaultTouchdownTimeoutS,
+         touchdown_tolerance_m = gait::kDefaultTouchdownToleranceM;
   bool lockstep = false, auto_stand = false, no_recentre = false;
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default or $LCM_DEFAULT_URL)");
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
@@ -157,7 +158,8 @@ int main(int argc, char** argv) {
     cfg.SetTimeouts(deadman_s, startup_s);
     cfg.auto_stand = auto_stand;
     cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
-    cfg.SetTouchdown(touchdown_timeout_s, touchdown_tolerance_m);
+    cfg.SetTouchdownTimeout(touchdown_timeout_s);
+    cfg.core.touchdown_tolerance_m = touchdown_tolerance_m;
     cfg.core.recentre = !no_recentre;
     controller = std::make_unique<gait::Controller>(robot, cfg);
     lcm.reset(bus::OpenLcm(lcm_url));

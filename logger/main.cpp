@@ -2,13 +2,10 @@
 // deterministic replay of LCM logs. Only parses flags and calls the library.
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <stdexcept>
 
 #include "bus/channels.h"
@@ -149,7 +146,8 @@ int Main(int argc, char** argv) {
   bool auto_stand = false, recentre = true;
   double deadman_s = 0.5;
   double startup_window_s = 0.5;
-  double touchdown_timeout_s = 0.2, touchdown_tolerance_m = 0.001;
+  double touchdown_timeout_s = gait::kDefaultTouchdownTimeoutS,
+         touchdown_tolerance_m = gait::kDefaultTouchdownToleranceM;
   CLI::App* replay = app.add_subcommand(
       "replay",
       "Recompute every HEXAPOD_JOINT_CMD of LOG with the gait controller core, fed the logged "
@@ -240,8 +238,10 @@ int Main(int argc, char** argv) {
     RecordedSettings recorded = RecordedConfig(replay_log, &robot, replay_rate);
     gait::ControllerConfig& cfg = recorded.config;
     const bool logged = recorded.from_log;
-    std::printf("settings: %s\n", logged ? "from the log's HEXAPOD_GAIT_CONFIG"
-                                         : "hexapod-gait's defaults (none in the log)");
+    if (logged)
+      std::printf("settings: from the log's %s\n", hexapod::channels::kGaitConfig);
+    else
+      std::printf("settings: hexapod-gait's defaults (none in the log)\n");
     if (!recorded.warning.empty()) std::fprintf(stderr, "hexapod-log: %s\n", recorded.warning.c_str());
     if (recorded.message && recorded.message->description_hash != 0 &&
         recorded.message->description_hash != hexapod::FileHash(description)) {
@@ -249,16 +249,12 @@ int Main(int argc, char** argv) {
                    "hexapod-log: warning: the run used another robot description (%s) than %s\n",
                    recorded.message->description_path.c_str(), description.c_str());
     }
-    const double rate = cfg.core.control_rate_hz;
-    auto ticks = [rate](double s) { return static_cast<int>(std::lround(s * rate)); };
     if (replay->count("--ik-mode"))
       cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
     if (replay->count("--auto-stand")) cfg.auto_stand = auto_stand;
-    if (!logged || replay->count("--deadman")) cfg.deadman_ticks = std::max(1, ticks(deadman_s));
-    if (!logged || replay->count("--startup-window"))
-      cfg.startup_window_ticks = std::max(0, ticks(startup_window_s));
-    if (!logged || replay->count("--touchdown-timeout"))
-      cfg.core.touchdown_timeout_ticks = std::max(0, ticks(touchdown_timeout_s));
+    if (!logged || replay->count("--deadman")) cfg.SetDeadman(deadman_s);
+    if (!logged || replay->count("--startup-window")) cfg.SetStartupWindow(startup_window_s);
+    if (!logged || replay->count("--touchdown-timeout")) cfg.SetTouchdownTimeout(touchdown_timeout_s);
     if (!logged || replay->count("--touchdown-tolerance"))
       cfg.core.touchdown_tolerance_m = touchdown_tolerance_m;
     if (replay->count("--recentre")) cfg.core.recentre = recentre;

@@ -1,5 +1,6 @@
 #include "logger/replay.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <lcm/lcm-cpp.hpp>
@@ -233,18 +234,24 @@ ReplayResult Replay(const std::string& path, const RobotDescription& robot,
   std::map<int64_t, std::vector<uint8_t>> status_by_tick;
   int64_t previous_tick = 0;
 
+  // Joint states are fed once each; on the wall clock not always in log order (below).
   std::vector<bool> state_fed(states.size(), false);
-  auto feed_states_until = [&](auto done) {
-    while (state_next < states.size() && !done(states[state_next])) {
-      if (!state_fed[state_next]) {
-        controller.OnJointState(states[state_next].msg);
-        state_fed[state_next] = true;
-        ++result.states_fed;
-      }
-      ++state_next;
-    }
+  auto feed_state = [&](size_t i) {
+    if (state_fed[i]) return;
+    controller.OnJointState(states[i].msg);
+    state_fed[i] = true;
+    ++result.states_fed;
   };
-
+  auto feed_states_until = [&](auto done) {
+    for (; state_next < states.size() && !done(states[state_next]); ++state_next)
+      feed_state(state_next);
+  };
+  const bool log_has_sim = std::any_of(states.begin(), states.end(), [](const auto& s) {
+    return s.msg.source == joint_state_t::SOURCE_SIM;
+  });
+  const bool log_has_hw = std::any_of(states.begin(), states.end(), [](const auto& s) {
+    return s.msg.source == joint_state_t::SOURCE_HARDWARE;
+  });
 
   // Start-up. hexapod-gait publishes a gait status every tick, started or not, and joint
   // commands only once started. The statuses logged before the first command therefore
@@ -339,12 +346,7 @@ ReplayResult Replay(const std::string& path, const RobotDescription& robot,
       for (size_t i = state_next; i < states.size() && !found; ++i) found = is_it(i);
       while (found && state_next < states.size()) {
         const bool last = is_it(state_next);
-        if (!state_fed[state_next]) {
-          controller.OnJointState(states[state_next].msg);
-          state_fed[state_next] = true;
-          ++result.states_fed;
-        }
-        ++state_next;
+        feed_state(state_next++);
         if (last) break;
       }
       if (!found) {
@@ -355,18 +357,23 @@ ReplayResult Replay(const std::string& path, const RobotDescription& robot,
     } else {
       // Wall clock: the states the command says the controller had received (per source, by
       // seq), in log order; a state logged before the command but received by the controller
-      // after its tick waits for the next one. Others (a bad source) go in log order.
-      auto received = [&](size_t i) {
-        const joint_state_t& s = states[i].msg;
-        if (s.source == joint_state_t::SOURCE_SIM) return s.seq <= logged.sim_state_seq;
-        if (s.source == joint_state_t::SOURCE_HARDWARE) return s.seq <= logged.hw_state_seq;
-        return states[i].index < cmds[c].index;
-      };
+      // after its tick waits for the next one. Others (a bad source) go in log order. A
+      // source's seq grows along the log, so once every source present has shown a state
+      // beyond the command's, logged after the command, nothing later was received yet.
+      bool sim_past = !log_has_sim, hw_past = !log_has_hw;
       for (size_t i = state_next; i < states.size(); ++i) {
-        if (state_fed[i] || !received(i)) continue;
-        controller.OnJointState(states[i].msg);
-        state_fed[i] = true;
-        ++result.states_fed;
+        const joint_state_t& s = states[i].msg;
+        const bool after = states[i].index > cmds[c].index;
+        bool received = !after;
+        if (s.source == joint_state_t::SOURCE_SIM) {
+          received = s.seq <= logged.sim_state_seq;
+          sim_past = sim_past || (after && !received);
+        } else if (s.source == joint_state_t::SOURCE_HARDWARE) {
+          received = s.seq <= logged.hw_state_seq;
+          hw_past = hw_past || (after && !received);
+        }
+        if (received) feed_state(i);
+        if (after && sim_past && hw_past) break;
       }
       while (state_next < states.size() && state_fed[state_next]) ++state_next;
     }
