@@ -45,6 +45,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Java REQUIRED COMPONENTS Development)
 find_program(LCM_GEN lcm-gen REQUIRED)
+include(cmake/HexapodLcm.cmake)
 
 # The robot description every process reads unless given --config.
 set(HEXAPOD_DEFAULT_CONFIG ${PROJECT_SOURCE_DIR}/config/tigerbug.toml)

@@ -1,4 +1,9 @@
-# hexapod_bus: channel names and the helpers every process's LCM shell uses.
+# hexapod_bus: channel names, the one decode entry (decode.h) and the helpers every process's
+# LCM shell uses. hexapod_flags: the command-line helpers, for programs with or without LCM.
+add_library(hexapod_flags STATIC flags.cpp)
+target_include_directories(hexapod_flags PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hexapod_flags PUBLIC CLI11::CLI11)
+
 add_library(hexapod_bus SHARED lcm_shell.cpp)
 target_include_directories(hexapod_bus PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes)
+target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_flags)

@@ -30,6 +30,17 @@ int64_t MonotonicMicros() {
   return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
 }
 
+bool IsValidChannelPattern(const std::string& pattern) {
+  lcm::LCM probe("memq://");
+  if (!probe.good()) return false;
+  lcm_subscription_t* sub = lcm_subscribe(
+      probe.getUnderlyingLCM(), pattern.c_str(),
+      [](const lcm_recv_buf_t*, const char*, void*) {}, nullptr);
+  if (sub == nullptr) return false;
+  lcm_unsubscribe(probe.getUnderlyingLCM(), sub);
+  return true;
+}
+
 bool HandleFor(lcm::LCM& lcm, int timeout_ms) { return lcm.handleTimeout(timeout_ms) > 0; }
 
 void InstallStopHandlers() {

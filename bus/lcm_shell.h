@@ -9,6 +9,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "bus/decode.h"
+
 namespace hexapod::bus {
 
 /// Opens LCM on `url` ("" = LCM's default, which honours $LCM_DEFAULT_URL).
@@ -20,23 +22,17 @@ int64_t WallTimeMicros();
 /// Monotonic time in microseconds (for pacing loops; never put in a message).
 int64_t MonotonicMicros();
 
-enum class DecodeStatus { kOk, kMalformed, kTrailingBytes };
-
-/// Decodes an LCM message of type T without trusting the bytes: a wrong type (fingerprint),
-/// a truncated buffer or garbage gives kMalformed; bytes left over give kTrailingBytes.
+/// Decodes a received LCM message of type T without trusting the bytes (bus/decode.h).
 template <typename T>
 DecodeStatus SafeDecode(const lcm::ReceiveBuffer* rbuf, T* msg) {
-  if (rbuf == nullptr || rbuf->data == nullptr) return DecodeStatus::kMalformed;
-  int used = 0;
-  try {
-    used = msg->decode(rbuf->data, 0, static_cast<int>(rbuf->data_size));
-  } catch (...) {
-    return DecodeStatus::kMalformed;
-  }
-  if (used < 0) return DecodeStatus::kMalformed;
-  if (static_cast<uint32_t>(used) != rbuf->data_size) return DecodeStatus::kTrailingBytes;
-  return DecodeStatus::kOk;
+  if (rbuf == nullptr) return DecodeStatus::kMalformed;
+  return DecodeMessage(rbuf->data, rbuf->data_size, msg);
 }
+
+/// True when LCM accepts `pattern` as a channel regular expression. LCM compiles it only on
+/// subscribe, and its C++ wrapper ignores a failure (the subscription is then unusable), so a
+/// program that takes a pattern from its user checks it first. Opens no socket (memq://).
+bool IsValidChannelPattern(const std::string& pattern);
 
 /// Waits up to `timeout_ms` for one message and dispatches it; returns false on timeout.
 bool HandleFor(lcm::LCM& lcm, int timeout_ms);

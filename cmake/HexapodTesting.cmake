@@ -3,6 +3,11 @@
 # Builds a GoogleTest executable and registers it with CTest. NETNS runs it through
 # tools/netns-run: a private network namespace with only loopback and multicast routed
 # over it, so a test that opens LCM can never put a packet on a real network.
+# RapidCheck's seed for the property tests under CTest: fixed, so that a CI run is
+# reproducible and a failure is the code's, not the draw's. Configure with
+# -DHEXAPOD_RC_PARAMS= for fresh random draws on every run (what to do before a release).
+set(HEXAPOD_RC_PARAMS "seed=1" CACHE STRING "RC_PARAMS of the property tests under CTest")
+
 function(hexapod_add_test)
   cmake_parse_arguments(T "NETNS" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
@@ -22,6 +27,9 @@ function(hexapod_add_test)
     set(T_TIMEOUT 300)
   endif()
   set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  if(HEXAPOD_RC_PARAMS)
+    set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "RC_PARAMS=${HEXAPOD_RC_PARAMS}")
+  endif()
 endfunction()
 
 # hexapod_add_script_test(NAME name COMMAND cmd args... [TIMEOUT s])

@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "gait_controller/controller.h"
@@ -36,16 +37,9 @@ struct Shell {
 
   template <typename T>
   bool Decode(const lcm::ReceiveBuffer* rbuf, T* msg, const char* what) {
-    switch (bus::SafeDecode(rbuf, msg)) {
-      case bus::DecodeStatus::kOk:
-        return true;
-      case bus::DecodeStatus::kMalformed:
-        controller->CountReject(std::string(what) + "_malformed");
-        return false;
-      case bus::DecodeStatus::kTrailingBytes:
-        controller->CountReject(std::string(what) + "_trailing_bytes");
-        return false;
-    }
+    const bus::DecodeStatus status = bus::SafeDecode(rbuf, msg);
+    if (status == bus::DecodeStatus::kOk) return true;
+    controller->CountReject(std::string(what) + "_" + bus::DecodeStatusName(status));
     return false;
   }
 
@@ -112,11 +106,11 @@ int main(int argc, char** argv) {
          touchdown_timeout_s = gait::kDefaultTouchdownTimeoutS,
          touchdown_tolerance_m = gait::kDefaultTouchdownToleranceM;
   bool lockstep = false, auto_stand = false, no_recentre = false;
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default or $LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   app.add_option("--rate", rate,
                  "control rate in Hz (default: the description's gait.control_rate, 50)")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
   app.add_flag("--lockstep", lockstep,
                "tick once per new HEXAPOD_JOINT_STATE from the simulator (source SIM) instead of "
                "the wall clock");
@@ -125,11 +119,11 @@ int main(int argc, char** argv) {
   app.add_option("--deadman", deadman_s,
                  "seconds (converted to ticks) without a new teleop seq before walking stops and "
                  "the lock frees")
-      ->check(CLI::Range(0.001, 60.0))
+      ->check(hexapod::bus::FiniteRange(0.001, 60.0))
       ->capture_default_str();
   app.add_option("--startup-window", startup_s,
                  "seconds to wait for a measured joint state before starting from the rest pose")
-      ->check(CLI::Range(0.0, 60.0))
+      ->check(hexapod::bus::FiniteRange(0.0, 60.0))
       ->capture_default_str();
   app.add_option("--ik-mode", ik_mode,
                  "closed (default: each tick corrects target - FK) or open (the paper's Eq. 2)")
@@ -138,16 +132,16 @@ int main(int argc, char** argv) {
   app.add_option("--touchdown-timeout", touchdown_timeout_s,
                  "seconds a swing may wait at its end for its feet, measured, to reach the "
                  "ground they were sent to (0: never wait, the paper's fixed timing)")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(hexapod::bus::FiniteRange(0.0, 10.0))
       ->capture_default_str();
   app.add_option("--touchdown-tolerance", touchdown_tolerance_m,
                  "metres a measured foot may still be above its commanded touch-down point")
-      ->check(CLI::Range(1e-5, 0.05))
+      ->check(hexapod::bus::FiniteRange(1e-5, 0.05))
       ->capture_default_str();
   app.add_flag("--no-recentre", no_recentre,
                "move the feet by the paper's Table II alone (no stance re-centring: the stance "
                "drifts when the walk vector or yaw rate changes)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::unique_ptr<lcm::LCM> lcm;
   std::unique_ptr<gait::Controller> controller;

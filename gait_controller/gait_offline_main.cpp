@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "bus/flags.h"
 #include "gait_controller/script_runner.h"
 
 int main(int argc, char** argv) {
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv_path, "output CSV file ('-' for stdout)")->required();
   app.add_option("--rate", rate,
                  "control rate in Hz (default: the description's gait.control_rate)")
-      ->check(CLI::PositiveNumber);
+      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   app.add_option("--ik-mode", ik_mode,
                  "closed (default: D corrects target - FK) or open (the paper's Eq. 2)")
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   app.add_flag("--start-standing", start_standing,
                "start from the home (standing) pose instead of the rest pose");
   app.add_flag("--auto-stand", auto_stand, "stand up at once, without a 'stand' line");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   try {
     const hexapod::RobotDescription robot = hexapod::LoadRobotDescription(config);
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
         ik_mode == "open" ? hexapod::gait::IkMode::kOpenLoop : hexapod::gait::IkMode::kClosedLoop;
     cfg.auto_stand = auto_stand;
     const hexapod::teleop::CommandScript script = hexapod::teleop::LoadCommandScript(script_path);
+    for (const std::string& w : hexapod::teleop::ScriptWarnings(
+             script, script_path, robot.gait.stride_m, !auto_stand && !start_standing))
+      std::cerr << "hexapod-gait-offline: warning: " << w << "\n";
     hexapod::gait::Controller controller(robot, cfg);
 
     std::ofstream file;

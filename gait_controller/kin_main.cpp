@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bus/flags.h"
 #include "robot_model/description.h"
 #include "robot_model/kinematics.h"
 
@@ -52,12 +53,12 @@ int main(int argc, char** argv) {
   auto* geo = app.add_subcommand(
       "geometry", "link lengths L1..L6 (m), joint limits, home and rest joint angles (rad)");
   for (auto* sub : {fk, jac, ik}) {
-    sub->add_option("LEG", leg, "leg number 1..6")->required()->check(CLI::Range(1, 6));
+    sub->add_option("LEG", leg, "leg number 1..6")->required()->check(hexapod::bus::FiniteRange(1, 6));
     sub->add_option("VALUES", values, sub == ik ? "X Y Z (m)" : "T1 T2 T3 (rad)")
         ->required()
         ->expected(3);
   }
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   for (double v : values) {
     if (!std::isfinite(v)) {
@@ -73,14 +74,33 @@ int main(int argc, char** argv) {
     return 2;
   }
   const hexapod::LegKinematics kin(robot, leg - 1);
+  // The joints of T1 T2 T3 that lie outside the description's limits (FK is still computed:
+  // the geometry is defined there, the robot cannot reach it).
+  auto limits = [&] {
+    static constexpr const char* kJoint[3] = {"hip", "knee", "ankle"};
+    json outside = json::array();
+    for (int j = 0; j < 3; ++j)
+      if (values[j] < robot.joint_min_rad[j] || values[j] > robot.joint_max_rad[j])
+        outside.push_back(kJoint[j]);
+    return outside;
+  };
   json out;
   if (fk->parsed()) {
     const hexapod::JointVector q(values[0], values[1], values[2]);
     const Eigen::Isometry3d f = kin.FootFrame(q);
-    out = {{"leg", leg}, {"foot", Vec(kin.FootPosition(q))}, {"rotation", Mat(f.linear())}};
+    const json outside = limits();
+    out = {{"leg", leg},
+           {"foot", Vec(kin.FootPosition(q))},
+           {"rotation", Mat(f.linear())},
+           {"within_limits", outside.empty()},
+           {"outside_limits", outside}};
   } else if (jac->parsed()) {
     const hexapod::JointVector q(values[0], values[1], values[2]);
-    out = {{"leg", leg}, {"jacobian", Mat(kin.Jacobian(q))}};
+    const json outside = limits();
+    out = {{"leg", leg},
+           {"jacobian", Mat(kin.Jacobian(q))},
+           {"within_limits", outside.empty()},
+           {"outside_limits", outside}};
   } else if (ik->parsed()) {
     const auto r = kin.InverseKinematics(Eigen::Vector3d(values[0], values[1], values[2]));
     out = {{"leg", leg}, {"joints", Vec(r.q)}, {"reachable", r.reachable}};

@@ -4,7 +4,7 @@ target_include_directories(hexapod_launch_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_launch_core PRIVATE tomlplusplus::tomlplusplus)
 
 add_executable(hexapod-launch main.cpp)
-target_link_libraries(hexapod-launch PRIVATE hexapod_launch_core CLI11::CLI11)
+target_link_libraries(hexapod-launch PRIVATE hexapod_launch_core hexapod_flags)
 target_compile_definitions(hexapod-launch PRIVATE HEXAPOD_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles")
 
 if(HEXAPOD_BUILD_TESTS)

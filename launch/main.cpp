@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bus/flags.h"
 #include "launch/profile.h"
 
 namespace hexapod::launch {
@@ -261,11 +262,11 @@ int main(int argc, char** argv) {
   bool dry_run = false;
   app.add_option("profile", profile_arg, "Profile name (sim, robot, station, twin) or path to a .toml file")
       ->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL passed to every process (default: LCM's own default)");
+  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
   app.add_option("--var", var_args, "KEY=VALUE for {KEY} placeholders in the profile (repeatable)");
   app.add_option("--profiles-dir", profiles_dir, "Where profile names are looked up")->capture_default_str();
   app.add_flag("--dry-run", dry_run, "Print the commands and exit");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::map<std::string, std::string> vars;
   for (const auto& v : var_args) {

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "launch/mission_report.h"
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   std::string log_path, json_path;
   app.add_option("LOG", log_path, "LCM log of the run")->required()->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "Also write the figures to this file as JSON");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   lcm::LogFile log(log_path, "r");
   if (!log.good()) {

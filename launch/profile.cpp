@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -16,8 +17,9 @@ namespace {
   throw ProfileError(os.str());
 }
 
+// Replaces every {name} in `word` by its value; adds each name to *used.
 std::string Substitute(std::string_view source, const std::string& key, const std::string& word,
-                       const std::map<std::string, std::string>& vars) {
+                       const std::map<std::string, std::string>& vars, std::set<std::string>* used) {
   std::string out;
   size_t i = 0;
   while (i < word.size()) {
@@ -30,6 +32,7 @@ std::string Substitute(std::string_view source, const std::string& key, const st
     if (close == std::string::npos) Fail(source, key, "unclosed '{' in \"" + word + "\"");
     out += word.substr(i, open - i);
     std::string var = word.substr(open + 1, close - open - 1);
+    used->insert(var);
     auto it = vars.find(var);
     if (it == vars.end()) Fail(source, key, "undefined variable {" + var + "} (give --var " + var + "=...)");
     out += it->second;
@@ -78,6 +81,8 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
       vars[std::string(k.str())] = *s;
     }
   }
+  std::set<std::string> known;  // the profile's [vars] and every {placeholder} it uses
+  for (const auto& [k, v] : vars) known.insert(k);
   for (const auto& [k, v] : overrides) vars[k] = v;
 
   const toml::array* procs = root["process"].as_array();
@@ -97,7 +102,7 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     for (size_t j = 0; j < cmd->size(); ++j) {
       auto word = cmd->get(j)->value<std::string>();
       if (!word) Fail(source, key + ".command", "element " + std::to_string(j) + " must be a string");
-      s.command.push_back(Substitute(source, key + ".command", *word, vars));
+      s.command.push_back(Substitute(source, key + ".command", *word, vars, &known));
     }
     std::string restart = (*t)["restart"].value_or(std::string("on-failure"));
     if (restart == "no") s.restart = RestartPolicy::kNo;
@@ -111,6 +116,14 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     s.exit_stops_all = BoolOr(*t, source, key, "exit_stops_all", false);
     s.pass_lcm_url = BoolOr(*t, source, key, "lcm_url", true);
     p.processes.push_back(std::move(s));
+  }
+  // A mistyped --var must not be ignored (a robot would fall back to the default port).
+  for (const auto& [k, v] : overrides) {
+    if (known.count(k)) continue;
+    std::string names;
+    for (const std::string& n : known) names += (names.empty() ? "" : ", ") + n;
+    Fail(source, "--var " + k, "the profile has no variable {" + k + "} (it has: " +
+                                   (names.empty() ? "none" : names) + ")");
   }
   return p;
 }

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "launch/twin_compare.h"
@@ -16,11 +17,14 @@ int main(int argc, char** argv) {
                "driver by the command tick they executed and reports their divergence (radians)."};
   std::string lcm_url, json_path;
   double duration_s = 0, report_period_s = 5;
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default)");
-  app.add_option("--duration", duration_s, "Stop after this many seconds (0 = until Ctrl-C)");
-  app.add_option("--report-every", report_period_s, "Seconds between printed reports")->capture_default_str();
+  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
+  app.add_option("--duration", duration_s, "Stop after this many seconds (0 = until Ctrl-C)")
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
+  app.add_option("--report-every", report_period_s, "Seconds between printed reports")
+      ->check(hexapod::bus::FiniteRange(0.01, 3600.0))
+      ->capture_default_str();
   app.add_option("--json", json_path, "Write the final figures to this file as JSON");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::unique_ptr<lcm::LCM> lcm;
   try {

@@ -3,26 +3,15 @@
 file(GLOB HEXAPOD_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 list(SORT HEXAPOD_LCM_FILES)
 
-set(cpp_dir ${CMAKE_CURRENT_BINARY_DIR}/cpp)
+# C++: lcm-gen's headers with bounds checks added to every decode (cmake/HexapodLcm.cmake).
+hexapod_lcm_cpp(TARGET hexapod_lcmtypes PACKAGE hexapod FILES ${HEXAPOD_LCM_FILES})
+
 set(java_dir ${CMAKE_CURRENT_BINARY_DIR}/java)
-set(cpp_headers "")
 set(java_sources "")
 foreach(lcm_file ${HEXAPOD_LCM_FILES})
   get_filename_component(type ${lcm_file} NAME_WE)
-  list(APPEND cpp_headers ${cpp_dir}/hexapod/${type}.hpp)
   list(APPEND java_sources ${java_dir}/hexapod/${type}.java)
 endforeach()
-
-add_custom_command(
-  OUTPUT ${cpp_headers}
-  COMMAND ${LCM_GEN} --cpp --cpp-std=c++11 --cpp-hpath ${cpp_dir} ${HEXAPOD_LCM_FILES}
-  DEPENDS ${HEXAPOD_LCM_FILES}
-  COMMENT "lcm-gen: C++ message types")
-add_custom_target(hexapod_lcmtypes_cpp DEPENDS ${cpp_headers})
-
-add_library(hexapod_lcmtypes INTERFACE)
-add_dependencies(hexapod_lcmtypes hexapod_lcmtypes_cpp)
-target_include_directories(hexapod_lcmtypes SYSTEM INTERFACE ${cpp_dir})
 
 set(HEXAPOD_TYPES_JAR ${PROJECT_BINARY_DIR}/share/java/hexapod_lcmtypes.jar CACHE INTERNAL "")
 add_custom_command(

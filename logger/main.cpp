@@ -8,6 +8,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "logger/export.h"
 #include "logger/plot.h"
@@ -51,33 +52,32 @@ int Main(int argc, char** argv) {
   record->add_option("--file", rec.file, "Explicit file name in --dir instead of the dated one");
   record->add_option("--channels", rec.channels,
                      "Regular expression of the channels to log (default: HEXAPOD_.*)");
-  record->add_option("--lcm-url", rec.lcm_url,
-                     "LCM URL (default: LCM's default / $LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(*record, &rec.lcm_url);
   record
       ->add_option("--split-mb", rec.split_mb,
                    "Start a new file (NAME.00, NAME.01, ...) when the current one exceeds this "
                    "many MB (0: one file)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
   record
       ->add_option("--rotate", rec.rotate,
                    "Keep at most N files PREFIX.lcmlog.0 (newest) .. .N-1, rotating at start "
                    "and, with --split-mb, when one is full (0: no rotation)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
   record
       ->add_option("--duration", rec.duration_s,
                    "Stop by itself after this many seconds (0: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
   record
       ->add_option("--stop-timeout", rec.stop_timeout_s,
                    "Seconds to wait for the log to catch up when stopping before giving up "
                    "(exit code 1)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(hexapod::bus::FiniteRange(0.01, 3600.0));
   record
       ->add_option("--flush-interval", rec.flush_interval_ms,
                    "lcm-logger's flush interval, milliseconds")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(hexapod::bus::FiniteRange(1.0, 60000.0));
   record
       ->add_option("--lcm-logger", rec.logger_binary,
                    "The lcm-logger executable (with --writer lcm-logger)")
@@ -161,7 +161,7 @@ int Main(int argc, char** argv) {
   replay
       ->add_option("--tolerance", replay_options.tolerance_rad,
                    "Accept joint positions within this many radians (0: byte for byte)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(hexapod::bus::FiniteRange(0.0, 3.15));
   replay->add_option("--write", replay_options.write_path,
                      "Write the log with the recomputed joint commands and gait status here "
                      "(to update a golden log on purpose)");
@@ -169,33 +169,29 @@ int Main(int argc, char** argv) {
       ->add_option("--rate", replay_rate,
                    "Control rate of the recorded run, Hz (default: the log's HEXAPOD_GAIT_CONFIG, "
                    "else the commands' period_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
   replay->add_option("--ik-mode", ik_mode, "closed (default) or open, as hexapod-gait ran")
       ->check(CLI::IsMember({"closed", "open"}));
   replay->add_flag("--auto-stand,!--no-auto-stand", auto_stand,
                    "The recorded run stood up without a request (or not)");
   replay->add_option("--deadman", deadman_s, "Deadman timeout of the recorded run, s")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(hexapod::bus::FiniteRange(0.001, 60.0));
   replay->add_option("--startup-window", startup_window_s, "Start-up window of the recorded run, s")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(hexapod::bus::FiniteRange(0.0, 60.0));
   replay->add_flag("--recentre,!--no-recentre", recentre,
                    "The recorded run re-centred the stance (or not)");
   replay->add_option("--touchdown-timeout", touchdown_timeout_s,
                      "Touch-down timeout of the recorded run, s (0: it did not wait)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(hexapod::bus::FiniteRange(0.0, 10.0));
   replay->add_option("--touchdown-tolerance", touchdown_tolerance_m,
                      "Touch-down tolerance of the recorded run, m")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(hexapod::bus::FiniteRange(1e-5, 0.05));
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   if (*record) return RunRecorder(rec);
   if (*summary) {

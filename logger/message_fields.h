@@ -12,11 +12,11 @@
 // where T is a scalar, std::string, a fixed array U[N] or a std::vector<U>.
 
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <type_traits>
 
 #include "bus/channels.h"
+#include "bus/decode.h"
 #include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/gamepad_t.hpp"
@@ -229,85 +229,6 @@ std::string DetectType(const std::string& channel, const void* data, int size);
 /// Type name of the type normally published on `channel`, "" when none.
 std::string TypeForChannel(const std::string& channel);
 
-namespace internal {
-
-// Walks an encoded message against the field shapes of T (from VisitFields) without
-// allocating, so that garbage with a plausible fingerprint and a huge array count is
-// rejected before LCM's decoder resizes a vector to that count. Variable-length arrays
-// take their length from the last int32 field named num_* before them (the convention
-// of every type in lcmtypes/, checked by message_fields_test).
-class LayoutWalker {
- public:
-  LayoutWalker(const void* data, int size)
-      : data_(static_cast<const uint8_t*>(data)), size_(size), pos_(8) {}
-  bool ok() const { return ok_ && pos_ == size_; }
-
-  template <class T>
-  void Field(const char* name, const T& value) {
-    if constexpr (std::is_arithmetic_v<T>) {
-      if (std::is_same_v<T, int32_t> && std::strncmp(name, "num_", 4) == 0) {
-        if (!Take(4)) return;
-        const uint8_t* p = data_ + pos_ - 4;
-        const int32_t count = static_cast<int32_t>((uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) |
-                                                   (uint32_t{p[2]} << 8) | uint32_t{p[3]});
-        if (count < 0) ok_ = false;
-        count_ = count;
-      } else {
-        Take(sizeof(T));
-      }
-    } else if constexpr (std::is_same_v<T, std::string>) {
-      String();
-    } else if constexpr (std::is_array_v<T>) {
-      Take(int64_t{std::extent_v<T>} * int64_t{sizeof(std::remove_extent_t<T>)});
-    } else {  // std::vector<U>
-      using U = typename T::value_type;
-      (void)value;
-      if constexpr (std::is_same_v<U, std::string>) {
-        if (int64_t{count_} * 4 > int64_t{size_} - pos_) ok_ = false;
-        for (int32_t i = 0; ok_ && i < count_; ++i) String();
-      } else {
-        Take(int64_t{count_} * int64_t{sizeof(U)});
-      }
-    }
-  }
-  template <class T>
-  void Bool(const char* name, const T& value) {
-    Field(name, value);
-  }
-
- private:
-  bool Take(int64_t bytes) {
-    if (!ok_ || bytes < 0 || bytes > int64_t{size_} - pos_) return ok_ = false;
-    pos_ += static_cast<int>(bytes);
-    return true;
-  }
-  void String() {
-    if (!Take(4)) return;
-    const uint8_t* p = data_ + pos_ - 4;
-    const int64_t len = static_cast<int32_t>((uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) |
-                                             (uint32_t{p[2]} << 8) | uint32_t{p[3]});
-    Take(len);
-  }
-
-  const uint8_t* data_;
-  int size_;
-  int pos_;
-  int32_t count_ = 0;
-  bool ok_ = true;
-};
-
-}  // namespace internal
-
-/// True when `data` has exactly the layout of an encoded T (fingerprint not checked).
-template <class T>
-bool LayoutFits(const void* data, int size) {
-  if (data == nullptr || size < 8) return false;
-  static const T prototype{};
-  internal::LayoutWalker walker(data, size);
-  VisitFields(prototype, walker);
-  return walker.ok();
-}
-
 enum class DecodeResult { kOk, kUnknownType, kMalformed };
 
 /// Decodes `data` as the type named `type_name` and calls f(msg) with the decoded message
@@ -318,18 +239,8 @@ DecodeResult DecodeAs(const std::string& type_name, const void* data, int size, 
   DecodeResult result = DecodeResult::kUnknownType;
   ForEachMessageType([&]<class T>(const char*) {
     if (type_name != T::getTypeName()) return false;
-    if (!LayoutFits<T>(data, size) || FingerprintOf(data, size) != T::getHash()) {
-      result = DecodeResult::kMalformed;
-      return true;
-    }
     T msg{};  // value-initialised: decode fills it, the compiler cannot tell
-    int used = -1;
-    try {
-      used = msg.decode(data, 0, size);
-    } catch (...) {
-      used = -1;
-    }
-    if (used < 0 || used != size) {
+    if (bus::DecodeMessage(data, size, &msg) != bus::DecodeStatus::kOk) {
       result = DecodeResult::kMalformed;
     } else {
       result = DecodeResult::kOk;

@@ -209,6 +209,12 @@ int RunNativeRecorder(const RecordOptions& options, const std::string& path) {
 
 int RunRecorder(const RecordOptions& options) {
   namespace fs = std::filesystem;
+  // Before any file exists: a bad pattern must not leave an empty log behind.
+  if (!options.channels.empty() && !bus::IsValidChannelPattern(options.channels)) {
+    std::fprintf(stderr, "hexapod-log record: --channels '%s' is not a valid regular expression\n",
+                 options.channels.c_str());
+    return 2;
+  }
   std::error_code ec;
   fs::create_directories(options.dir, ec);
   if (ec) {

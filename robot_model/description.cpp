@@ -88,6 +88,7 @@ RobotDescription ParseRobotDescription(std::string_view toml_text, std::string_v
 
   d.body_limit_translation_m = r.PositiveNumbers<3>("body_limits.translation");
   d.body_limit_rotation_rad = r.PositiveNumbers<3>("body_limits.rotation");
+  r.RejectUnknownKeys();  // a typo ("kmax") must not fall back to a default silently
   return d;
 }
 

@@ -33,7 +33,7 @@ add_executable(hexapod-servo main.cpp)
 target_link_libraries(hexapod-servo PRIVATE hexapod_servo_serial hexapod_servo_lcm hexapod_bus
                       CLI11::CLI11)
 add_executable(hexapod-servo-emu emulator/main.cpp)
-target_link_libraries(hexapod-servo-emu PRIVATE hexapod_servo_pty CLI11::CLI11 Threads::Threads)
+target_link_libraries(hexapod-servo-emu PRIVATE hexapod_servo_pty hexapod_flags Threads::Threads)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME servo_protocol_test SOURCES test/protocol_test.cpp LIBS hexapod_servo_core)

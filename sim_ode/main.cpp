@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "robot_model/description.h"
@@ -196,12 +197,11 @@ int main(int argc, char** argv) {
   app.add_option("--sim-config", opt.sim_config,
                  "Simulator parameters: physics, contacts, sensor noise, seed (TOML)")
       ->capture_default_str();
-  app.add_option("--lcm-url", opt.lcm_url,
-                 "LCM URL (default: LCM's own default, honouring LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(app, &opt.lcm_url);
   app.add_option("--speed", opt.speed,
                  "Pace sim time at X times real time; 0 = as fast as possible "
                  "(default 1, or 0 with --lockstep)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(hexapod::bus::FiniteRange(0.0, 1e6));
   app.add_flag("--lockstep", opt.lockstep,
                "Lockstep with the gait controller: publish the state of tick n, wait for the "
                "HEXAPOD_JOINT_CMD with "
@@ -209,11 +209,11 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-timeout", opt.lockstep_timeout_s,
                  "Seconds (wall) to wait for a lockstep answer before holding the last command and "
                  "going on")
-      ->check(CLI::Range(1e-3, 3600.0))
+      ->check(hexapod::bus::FiniteRange(1e-3, 3600.0))
       ->capture_default_str();
   app.add_option("--duration", opt.duration_s,
                  "Stop after S seconds of sim time (0 = run until SIGINT/SIGTERM)")
-      ->check(CLI::Range(0.0, 1e9))
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9))
       ->capture_default_str();
   app.add_option("--summary", opt.summary_path,
                  "Write the run summary as JSON to FILE (keys sim_time_s, wall_time_s, "
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
   app.add_option("--physics-rate", opt.physics_rate_hz,
                  "Physics steps per second (overrides sim.physics.rate; rounded to whole steps per "
                  "control period)")
-      ->check(CLI::Range(10.0, 100000.0));
+      ->check(hexapod::bus::FiniteRange(10.0, 100000.0));
   app.add_option("--stepper", opt.stepper,
                  "ODE stepper: step (dWorldStep) or quickstep (overrides sim.physics.stepper)")
       ->check(CLI::IsMember({"step", "quickstep"}));
@@ -233,7 +233,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"home", "rest"}))
       ->capture_default_str();
   app.add_flag("--quiet", opt.quiet, "Print neither the start line nor the summary");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
   try {
     return hexapod::sim::Run(opt);
   } catch (const hexapod::ConfigError& e) {

@@ -1,5 +1,6 @@
 #include "teleop/command_script.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -32,11 +33,10 @@ class LineParser {
  public:
   LineParser(std::string_view source, int line) : source_(source), line_(line) {}
 
-  [[noreturn]] void Fail(std::string_view what) const {
-    std::ostringstream os;
-    os << source_ << ":" << line_ << ": " << what;
-    throw ScriptError(os.str());
-  }
+  /// "<source>:<line>: ", the prefix of its errors and warnings.
+  std::string Where() const { return std::string(source_) + ":" + std::to_string(line_) + ": "; }
+
+  [[noreturn]] void Fail(std::string_view what) const { throw ScriptError(Where() + std::string(what)); }
 
   double Number(std::string_view text, std::string_view what) const {
     double v = 0;
@@ -83,8 +83,16 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
     last_t = t;
     const std::string_view verb = words[1];
 
+    static constexpr std::string_view kVerbs[] = {"walk",  "turn",    "body",    "gait", "stand",
+                                                  "sit",   "estop",   "reset",   "release",
+                                                  "neutral", "end"};
+    if (std::find(std::begin(kVerbs), std::end(kVerbs), verb) == std::end(kVerbs)) {
+      p.Fail("unknown command '" + std::string(verb) + "'");
+    }
+
     auto keys = [&](std::initializer_list<std::string_view> allowed, auto&& apply) {
       if (words.size() < 3) p.Fail("'" + std::string(verb) + "' needs at least one key=value");
+      std::vector<std::string_view> seen;
       for (size_t i = 2; i < words.size(); ++i) {
         size_t eq = words[i].find('=');
         if (eq == std::string_view::npos) p.Fail("expected key=value, got '" + std::string(words[i]) + "'");
@@ -92,6 +100,12 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
         bool known = false;
         for (auto a : allowed) known |= (a == key);
         if (!known) p.Fail("unknown key '" + std::string(key) + "' for '" + std::string(verb) + "'");
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+          script.warnings.push_back(p.Where() + "key '" + std::string(key) +
+                                    "' given twice; the last value (" + std::string(value) +
+                                    ") holds");
+        }
+        seen.push_back(key);
         apply(key, value);
       }
     };
@@ -142,8 +156,6 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
         script.has_end = true;
         script.end_s = t;
         break;
-      } else {
-        p.Fail("unknown command '" + std::string(verb) + "'");
       }
     }
     if (!script.steps.empty() && script.steps.back().t_s == t) {
@@ -171,6 +183,51 @@ teleop_cmd_t CommandAt(const CommandScript& script, double t_s) {
     found = &step;
   }
   return found ? found->command : NeutralCommand();
+}
+
+namespace {
+bool HasMotion(const teleop_cmd_t& c) {
+  bool any = c.walk_m[0] != 0 || c.walk_m[1] != 0 || c.yaw_rate != 0;
+  for (int i = 0; i < 3; ++i) any |= c.body_velocity[i] != 0 || c.body_angular_rate[i] != 0;
+  return any;
+}
+}  // namespace
+
+std::vector<std::string> ScriptWarnings(const CommandScript& script, std::string_view source,
+                                        double default_stride_m, bool stand_needed) {
+  std::vector<std::string> out = script.warnings;
+  auto where = [&](const ScriptStep& s) {
+    return std::string(source) + ":" + std::to_string(s.line) + ": ";
+  };
+  bool stands = false;
+  // The controller moves only after a neutral command from its sender; before the first
+  // step the player sends neutral ones.
+  bool armed = !script.steps.empty() && script.steps.front().t_s > 0;
+  bool warned_unarmed = false;
+  for (const ScriptStep& step : script.steps) {
+    const teleop_cmd_t& c = step.command;
+    stands |= c.mode_request == teleop_cmd_t::MODE_STAND;
+    if (!HasMotion(c)) {
+      armed = true;
+    } else if (!armed && !warned_unarmed) {
+      out.push_back(where(step) + "motion before any neutral command: the controller ignores it "
+                                  "until it sees one (start with e.g. '0 stand' or '0 neutral')");
+      warned_unarmed = true;
+    }
+    const double stride = c.stride_m > 0 ? c.stride_m : default_stride_m;
+    const double walk = std::hypot(c.walk_m[0], c.walk_m[1]);
+    if (walk > stride + 1e-12) {
+      std::ostringstream os;
+      os << where(step) << "walk vector " << walk << " m is longer than the stride " << stride
+         << " m: the controller scales it down to the stride";
+      out.push_back(os.str());
+    }
+  }
+  if (stand_needed && !stands && !script.steps.empty()) {
+    out.push_back(std::string(source) +
+                  ": the script never stands ('<t> stand'): the robot stays at rest");
+  }
+  return out;
 }
 
 double NextStepTime(const CommandScript& script, double t_s) {

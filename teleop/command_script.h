@@ -40,6 +40,8 @@ struct CommandScript {
   std::vector<ScriptStep> steps;  // in time order
   double end_s = 0;               // time of `end`, or of the last line when there is none
   bool has_end = false;
+  std::vector<std::string> warnings;  // found while parsing ("<source>:<line>: ..."), e.g. a
+                                      // key given twice
 };
 
 /// A command with everything neutral: no walking, no body motion, keep gait parameters,
@@ -49,6 +51,13 @@ teleop_cmd_t NeutralCommand();
 CommandScript ParseCommandScript(std::string_view text, std::string_view source);
 /// Reads and parses a file; throws ScriptError (also when it cannot be read).
 CommandScript LoadCommandScript(const std::string& path);
+
+/// What in a valid script would surprise its author, one line each ("<source>:<line>: ..."):
+/// the parser's warnings, motion before any neutral command (the controller ignores it), a
+/// walk vector longer than the stride in force (`default_stride_m` until a gait line sets
+/// one), and, with `stand_needed` (the robot starts at rest), a script that never stands.
+std::vector<std::string> ScriptWarnings(const CommandScript& script, std::string_view source,
+                                        double default_stride_m, bool stand_needed = true);
 
 /// The command in force at time t_s: the last step with t <= t_s, or NeutralCommand()
 /// before the first step.

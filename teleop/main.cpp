@@ -23,6 +23,7 @@
 #include <optional>
 #include <string>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/gamepad_t.hpp"
@@ -412,7 +413,7 @@ int Main(int argc, char** argv) {
   std::string device, controller_db, sender = DefaultSender(), script_path, virtual_path;
   double rate_hz = 50, max_rate_hz = 200;
   bool keyboard = false, sim_clock = false, list_devices = false, quiet = false, realtime = false;
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own, honouring $LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
   app.add_option("--config", config_path,
                  "robot description TOML: start values and limits of stride and foot height")
       ->capture_default_str();
@@ -426,11 +427,11 @@ int Main(int argc, char** argv) {
                  "database with SDL_GameControllerAddMappingsFromFile");
   app.add_option("--rate", rate_hz, "fixed publish rate, Hz (also publishes at once on change)")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
   app.add_option("--max-rate", max_rate_hz,
                  "cap on the publish rate when the input changes continuously, Hz (>= --rate)")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 5000.0));
+      ->check(hexapod::bus::FiniteRange(1.0, 5000.0));
   app.add_option("--sender", sender, "sender id in every message")->capture_default_str();
   auto* kb =
       app.add_flag("--keyboard", keyboard, "drive from this terminal's keyboard (raw stdin)");
@@ -451,11 +452,7 @@ int Main(int argc, char** argv) {
   sc->excludes(vg)->excludes(ld);
   vg->excludes(ld);
   sim->needs(sc);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
   if (max_rate_hz < rate_hz) {
     std::cerr << "hexapod-teleop: error: --max-rate (" << max_rate_hz << ") must be >= --rate ("
               << rate_hz << ")\n";
@@ -478,7 +475,11 @@ int Main(int argc, char** argv) {
     ctx.mapping = LoadMappingConfig(mapping_path);
     ctx.limits =
         MakeGaitLimits(ctx.mapping, robot.gait.stride_m, robot.gait.foot_height_m, robot.gait.name);
-    if (!script_path.empty()) script = LoadCommandScript(script_path);
+    if (!script_path.empty()) {
+      script = LoadCommandScript(script_path);
+      for (const std::string& w : ScriptWarnings(*script, script_path, robot.gait.stride_m))
+        std::cerr << "hexapod-teleop: warning: " << w << "\n";
+    }
     if (!virtual_path.empty()) LoadVirtualGamepadScript(virtual_path);  // fail before LCM
   } catch (const std::exception& e) {
     std::cerr << "hexapod-teleop: error: " << e.what() << "\n";

@@ -1,7 +1,20 @@
 # System-level tests: messages, the bus, and (later) end-to-end runs of the real processes.
 # Tests of one part live beside it, in <part>/test/.
 hexapod_add_test(NAME lcmtypes_test SOURCES lcmtypes_test.cpp LIBS hexapod_lcmtypes)
+
+# Decode bounds: every type against boundary values, and the same sweep against lcm-gen's
+# unguarded output, where it must find the failures the guard removes.
+file(GLOB probe_lcm_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
+hexapod_lcm_cpp(TARGET hexapod_test_lcmtypes PACKAGE hexapod_test FILES ${probe_lcm_files})
+hexapod_add_test(NAME decode_guard_test SOURCES decode_guard_test.cpp
+                 LIBS hexapod_lcmtypes hexapod_test_lcmtypes hexapod_bus)
+if(NOT HEXAPOD_SANITIZE)  # its children cap their address space, which ASan cannot run in
+  hexapod_add_test(NAME decode_guard_unguarded_test SOURCES decode_guard_test.cpp
+                   LIBS hexapod_lcmtypes_raw hexapod_test_lcmtypes_raw)
+  target_compile_definitions(decode_guard_unguarded_test PRIVATE HEXAPOD_UNGUARDED_DECODE)
+endif()
 hexapod_add_test(NAME udpm_loopback_test SOURCES udpm_loopback_test.cpp LIBS hexapod_bus NETNS)
+hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh TIMEOUT 300)
 hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
 
 # End to end: the real processes under hexapod-launch (issue 9).

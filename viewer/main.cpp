@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "bus/flags.h"
 #include "robot_model/description.h"
 #include "robot_model/kinematics.h"
 #include "viewer/preview.h"
@@ -25,23 +26,22 @@ int main(int argc, char** argv) {
       "Keys: 1-4 views (3/4 of Fig. 2, top, side, front), space pause, g ghost, t twin layout,\n"
       "c contacts, o overlay, h help, s screenshot, q quit; drag orbit, right-drag pan, wheel "
       "zoom."};
-  app.add_option("--lcm-url", opt.lcm_url,
-                 "LCM URL (default: LCM's own, honouring $LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(app, &opt.lcm_url);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   auto* shot = app.add_option("--screenshot", opt.screenshot,
                               "render off-screen after --after seconds, write this PNG and exit");
   app.add_option("--after", opt.after_s, "seconds to listen before the screenshot")
-      ->check(CLI::Range(0.0, 3600.0))
+      ->check(hexapod::bus::FiniteRange(0.0, 3600.0))
       ->capture_default_str()
       ->needs(shot);
   app.add_flag("--require-robot", opt.require_robot,
                "with --screenshot: exit 3 without writing when nothing arrived to draw")
       ->needs(shot);
   app.add_option("--width", opt.width, "window / screenshot width, pixels")
-      ->check(CLI::Range(16, 8192))
+      ->check(hexapod::bus::FiniteRange(16, 8192))
       ->capture_default_str();
   app.add_option("--height", opt.height, "window / screenshot height, pixels")
-      ->check(CLI::Range(16, 8192))
+      ->check(hexapod::bus::FiniteRange(16, 8192))
       ->capture_default_str();
   std::string previews;
   for (const std::string& n : hexapod::viewer::PreviewNames())
@@ -57,17 +57,18 @@ int main(int argc, char** argv) {
   app.add_option("--view", opt.view, "camera preset: three-quarter (Fig. 2), top, side, front")
       ->transform(CLI::CheckedTransformer(views, CLI::ignore_case));
   app.add_option("--azimuth", opt.azimuth_deg,
-                 "camera azimuth, degrees from +x (overrides the view)");
+                 "camera azimuth, degrees from +x (overrides the view)")
+      ->check(hexapod::bus::FiniteRange(-360.0, 360.0));
   app.add_option("--elevation", opt.elevation_deg, "camera elevation, degrees (overrides the view)")
-      ->check(CLI::Range(-10.0, 89.5));
+      ->check(hexapod::bus::FiniteRange(-10.0, 89.5));
   app.add_option("--distance", opt.distance_m, "camera distance, metres (overrides the view)")
-      ->check(CLI::Range(0.15, 20.0));
+      ->check(hexapod::bus::FiniteRange(0.15, 20.0));
   app.add_option("--font", opt.font, "TrueType font of the overlay")->capture_default_str();
   app.add_option("--font-size", opt.font_px, "overlay font size, pixels")
-      ->check(CLI::Range(6, 96))
+      ->check(hexapod::bus::FiniteRange(6, 96))
       ->capture_default_str();
   app.add_option("--fps", opt.fps, "frame-rate cap of the window")
-      ->check(CLI::Range(1.0, 240.0))
+      ->check(hexapod::bus::FiniteRange(1.0, 240.0))
       ->capture_default_str();
   bool no_overlay = false, no_help = false, no_ghost = false, no_contacts = false;
   std::string twin = "side";
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   app.add_option("--twin", twin, "sim and hardware together: side (side by side) or overlay")
       ->check(CLI::IsMember({"side", "overlay"}))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
   opt.overlay = !no_overlay;
   opt.help = !no_help;
   opt.ghost = !no_ghost;

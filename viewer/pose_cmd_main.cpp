@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/joint_cmd_t.hpp"
@@ -31,19 +32,19 @@ int main(int argc, char** argv) {
   app.add_option("pose", pose, "pose name")
       ->required()
       ->check(CLI::IsMember(hexapod::viewer::PreviewNames()));
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own, honouring $LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   app.add_option("--ramp", ramp_s, "seconds to move from the start pose to the target")
-      ->check(CLI::Range(0.0, 60.0))
+      ->check(hexapod::bus::FiniteRange(0.0, 60.0))
       ->capture_default_str();
   app.add_option("--hold", hold_s,
                  "seconds to hold the target, then exit (0 = until SIGINT/SIGTERM)")
-      ->check(CLI::Range(0.0, 3600.0))
+      ->check(hexapod::bus::FiniteRange(0.0, 3600.0))
       ->capture_default_str();
   app.add_option("--rate", rate_hz, "publish rate, Hz")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(hexapod::bus::FiniteRange(1.0, 1000.0))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   try {
     const hexapod::RobotKinematics kin(hexapod::LoadRobotDescription(config));

@@ -23,6 +23,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/gait_status_t.hpp"
@@ -120,15 +121,15 @@ int main(int argc, char** argv) {
       "time since the first state heard; prints the controller's body offset and the\n"
       "simulator's body pose. Exits at the script's `end`, or on SIGINT/SIGTERM."};
   app.add_option("script", script_path, "command script file")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own, honouring $LCM_DEFAULT_URL)");
+  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
   app.add_option("--sender", sender, "teleop sender id")->capture_default_str();
   app.add_option("--report", report_s, "seconds of script time between report lines")
-      ->check(CLI::Range(0.02, 3600.0))
+      ->check(hexapod::bus::FiniteRange(0.02, 3600.0))
       ->capture_default_str();
   app.add_flag("--monitor", monitor,
                "publish nothing: only follow the script's clock and report (beside another "
                "teleop, e.g. hexapod-teleop --script FILE --sim-clock)");
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   Player p;
   try {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bus/flags.h"
 #include "gait_controller/gait_core.h"
 
 using namespace hexapod;
@@ -20,10 +21,10 @@ int main(int argc, char** argv) {
   int cycles = 10000;
   std::string config = DefaultConfigPath();
   app.add_option("--cycles", cycles, "gait cycles per run")
-      ->check(CLI::PositiveNumber)
+      ->check(hexapod::bus::FiniteRange(1e-9, 1e9))
       ->capture_default_str();
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
   RobotDescription robot;
   try {
     robot = LoadRobotDescription(config);

@@ -50,6 +50,17 @@ TEST(HexapodKinTest, ForwardKinematicsAtHome) {
   EXPECT_GT(Kin("fk 2 0 0.35 -0.35")["foot"][1].get<double>(), 0.17);  // leg 2 at +60 degrees
 }
 
+TEST(HexapodKinTest, AnglesOutsideTheJointLimitsAreNamed) {
+  const json home = Kin("fk 1 0 0.35 -0.35");
+  EXPECT_EQ(home["within_limits"], true);
+  EXPECT_EQ(home["outside_limits"], json::array());
+  // The knee's upper limit in config/tigerbug.toml is below 3 rad.
+  const json bent = Kin("fk 1 0 3.0 -0.35");
+  EXPECT_EQ(bent["within_limits"], false);
+  EXPECT_EQ(bent["outside_limits"], json::array({"knee"}));
+  EXPECT_EQ(Kin("jacobian 1 -3 0.35 3")["outside_limits"], json::array({"hip", "ankle"}));
+}
+
 TEST(HexapodKinTest, JacobianMatchesDifferencesOfFk) {
   const double q[3] = {0.2, 0.4, -0.3}, h = 1e-6;
   const json jac = Kin("jacobian 3 0.2 0.4 -0.3")["jacobian"];

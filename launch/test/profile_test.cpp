@@ -54,6 +54,15 @@ TEST(ProfileTest, ParsesProcessesAndSubstitutesVariables) {
   EXPECT_EQ(q.processes[2].command[1], "--script=m.txt");
 }
 
+TEST(ProfileTest, AVariableTheProfileDoesNotHaveIsRefused) {
+  // "prot" for "port" must not leave the robot on the default port.
+  EXPECT_THAT(ErrorOf(kProfile, {{"speed", "1"}, {"scirpt", "m.txt"}}),
+              ::testing::HasSubstr("--var scirpt: the profile has no variable {scirpt} (it has: "
+                                   "script, speed)"));
+  // A placeholder the profile uses without a default is a variable too.
+  EXPECT_EQ(ErrorOf(kProfile, {{"speed", "1"}}), "");
+}
+
 TEST(ProfileTest, PublishersStopBeforeTheLogger) {
   Profile p = ParseProfile(kProfile, "p.toml", {{"speed", "1"}});
   EXPECT_EQ(StopOrder(p), (std::vector<size_t>{2, 1, 0}));

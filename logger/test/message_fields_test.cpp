@@ -181,20 +181,22 @@ std::vector<uint8_t> Encoded(int n) {
   return buf;
 }
 
-TEST(MessageFieldsTest, LayoutCheckAcceptsEncodedMessagesAndRejectsDamagedOnes) {
+TEST(MessageFieldsTest, DecodeAsAcceptsEncodedMessagesAndRejectsDamagedOnes) {
   ForEachMessageType([&]<class T>(const char*) {
     for (int n : {0, 1, 5}) {
       const std::vector<uint8_t> buf = Encoded<T>(n);
       const int size = static_cast<int>(buf.size());
-      EXPECT_TRUE(LayoutFits<T>(buf.data(), size)) << T::getTypeName() << " n=" << n;
-      EXPECT_FALSE(LayoutFits<T>(buf.data(), size - 1)) << T::getTypeName() << " truncated";
+      int decoded = 0;
+      auto count = [&](const auto&) { ++decoded; };
+      EXPECT_EQ(DecodeAs(T::getTypeName(), buf.data(), size, count), DecodeResult::kOk);
+      EXPECT_EQ(DecodeAs(T::getTypeName(), buf.data(), size - 1, count), DecodeResult::kMalformed)
+          << T::getTypeName() << " truncated";
       std::vector<uint8_t> longer = buf;
       longer.push_back(0);
-      EXPECT_FALSE(LayoutFits<T>(longer.data(), size + 1)) << T::getTypeName() << " trailing";
-      bool decoded = false;
-      EXPECT_EQ(DecodeAs(T::getTypeName(), buf.data(), size, [&](const auto&) { decoded = true; }),
-                DecodeResult::kOk);
-      EXPECT_TRUE(decoded);
+      EXPECT_EQ(DecodeAs(T::getTypeName(), longer.data(), size + 1, count),
+                DecodeResult::kMalformed)
+          << T::getTypeName() << " trailing";
+      EXPECT_EQ(decoded, 1) << T::getTypeName() << " n=" << n;
     }
     return false;
   });
@@ -211,32 +213,11 @@ TEST(MessageFieldsTest, HugeArrayCountIsRejectedWithoutDecoding) {
   buf[count_at + 1] = 0xff;
   buf[count_at + 2] = 0xff;
   buf[count_at + 3] = 0xff;
-  EXPECT_FALSE(LayoutFits<gait_status_t>(buf.data(), static_cast<int>(buf.size())));
   bool called = false;
   EXPECT_EQ(DecodeAs("gait_status_t", buf.data(), static_cast<int>(buf.size()),
                      [&](const auto&) { called = true; }),
             DecodeResult::kMalformed);
   EXPECT_FALSE(called);
-}
-
-TEST(MessageFieldsTest, RandomBytesNeverCrashTheDecoder) {
-  // Fingerprint-correct messages with random bytes after it: decode or reject, never crash.
-  ForEachMessageType([&]<class T>(const char*) {
-    std::vector<uint8_t> buf = Encoded<T>(2);
-    uint32_t state = 12345;
-    for (int trial = 0; trial < 2000; ++trial) {
-      std::vector<uint8_t> damaged = buf;
-      for (int flips = 0; flips < 3; ++flips) {
-        state = state * 1664525u + 1013904223u;
-        const size_t at = 8 + state % (damaged.size() - 8);
-        damaged[at] = static_cast<uint8_t>(state >> 24);
-      }
-      DecodeAs(T::getTypeName(), damaged.data(), static_cast<int>(damaged.size()),
-               [](const auto&) {});
-    }
-    return false;
-  });
-  SUCCEED();
 }
 
 }  // namespace

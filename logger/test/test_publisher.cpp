@@ -12,6 +12,7 @@
 #include <memory>
 #include <thread>
 
+#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/joint_state_t.hpp"
@@ -24,14 +25,14 @@ int main(int argc, char** argv) {
   int64_t signal_after = -1;
   std::string url;
   std::string signal_name = "INT";
-  app.add_option("--count", count, "Messages to publish")->check(CLI::PositiveNumber);
-  app.add_option("--rate", rate_hz, "Hz; 0 = as fast as possible")->check(CLI::NonNegativeNumber);
+  app.add_option("--count", count, "Messages to publish")->check(hexapod::bus::FiniteRange(1e-9, 1e9));
+  app.add_option("--rate", rate_hz, "Hz; 0 = as fast as possible")->check(hexapod::bus::FiniteRange(0.0, 1e9));
   app.add_option("--signal-pid", signal_pid,
                  "Process to send the signal to (negative: a process group)");
   app.add_option("--signal-after", signal_after, "Send it after this many messages");
   app.add_option("--signal", signal_name, "INT or TERM")->check(CLI::IsMember({"INT", "TERM"}));
-  app.add_option("--lcm-url", url, "LCM URL");
-  CLI11_PARSE(app, argc, argv);
+  hexapod::bus::AddLcmUrlFlag(app, &url);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   const int signal_number = signal_name == "TERM" ? SIGTERM : SIGINT;
   std::unique_ptr<lcm::LCM> lcm(hexapod::bus::OpenLcm(url));

@@ -77,6 +77,13 @@ TEST(DescriptionTest, UnknownGaitNameIsNamed) {
   EXPECT_THAT(err, ::testing::HasSubstr("gallop"));
 }
 
+TEST(DescriptionTest, UnknownKeyIsRejected) {
+  // "kmax" for "k_max": refused, as the sim config refuses its typos, instead of running with
+  // the value it meant to change.
+  std::string err = ErrorOf(WithLine(ShippedText(), "k_max", "k_max = 10\nkmax = 12"));
+  EXPECT_THAT(err, ::testing::HasSubstr("key 'gait.kmax': unknown key"));
+}
+
 TEST(DescriptionTest, HomeOutsideLimitsIsRejected) {
   std::string err = ErrorOf(WithLine(ShippedText(), "home", "home = [0.0, 2.5, -0.35]"));
   EXPECT_THAT(err, ::testing::HasSubstr("joints.home"));

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "bus/flags.h"
 #include "robot_model/description.h"
 #include "servo_driver/emulator/pty_emulator.h"
 
@@ -64,17 +65,20 @@ int Main(int argc, char** argv) {
                  "$HEXAPOD_CONFIG or config/tigerbug.toml)");
   app.add_option("--start-ticks", start_ticks, "present position of every servo at power-up")
       ->capture_default_str()
-      ->check(CLI::Range(0, 4095));
+      ->check(hexapod::bus::FiniteRange(0, 4095));
   app.add_option("--spread", spread,
                  "ticks: servo id n starts at start-ticks + spread * ((n mod 5) - 2), a "
                  "deterministic scatter like a robot lying on the floor")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
-  app.add_option("--silent", silent, "servo ids cut off the bus from the start");
-  app.add_option("--bad-crc", bad_crc, "servo ids whose every reply has a wrong CRC");
+      ->check(hexapod::bus::FiniteRange(0, 1000));
+  app.add_option("--silent", silent, "servo ids cut off the bus from the start")
+      ->check(hexapod::bus::FiniteRange(0, 252));
+  app.add_option("--bad-crc", bad_crc, "servo ids whose every reply has a wrong CRC")
+      ->check(hexapod::bus::FiniteRange(0, 252));
   app.add_option("--hw-error", hw_errors, "ID:BITS, a hardware error present from the start");
-  app.add_option("--duration", duration_s, "s, exit after this long (0 = until signalled)");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--duration", duration_s, "s, exit after this long (0 = until signalled)")
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   const RobotDescription robot =
       LoadRobotDescription(config.empty() ? DefaultConfigPath() : config);

@@ -91,6 +91,47 @@ TEST(CommandScriptTest, ErrorsNameLineAndText) {
 namespace hexapod::teleop {
 namespace {
 
+TEST(CommandScriptTest, AMistypedCommandWithArgumentsIsUnknownNotArgumentless) {
+  EXPECT_THAT(ErrorOf("3 wlak vx=0.04\n"), ::testing::HasSubstr("s.txt:1: unknown command 'wlak'"));
+}
+
+std::vector<std::string> WarningsOf(std::string_view text, bool stand_needed = true) {
+  return ScriptWarnings(ParseCommandScript(text, "s.txt"), "s.txt", 0.04, stand_needed);
+}
+
+TEST(CommandScriptTest, AValidScriptWithoutSurprisesHasNoWarnings) {
+  EXPECT_THAT(WarningsOf("0 stand\n2 walk vx=0.04\n4 gait stride=0.05\n5 walk vx=0.05\n"),
+              ::testing::IsEmpty());
+}
+
+TEST(CommandScriptTest, WarnsAboutADuplicateKey) {
+  EXPECT_THAT(WarningsOf("0 stand\n1 walk vx=0.01 vx=0.02\n"),
+              ::testing::ElementsAre("s.txt:2: key 'vx' given twice; the last value (0.02) holds"));
+}
+
+TEST(CommandScriptTest, WarnsAboutAWalkLongerThanTheStrideInForce) {
+  EXPECT_THAT(WarningsOf("0 stand\n1 walk vx=0.04 vy=0.01\n"),
+              ::testing::ElementsAre(::testing::HasSubstr("s.txt:2: walk vector 0.0412311 m is "
+                                                          "longer than the stride 0.04 m")));
+  // A gait line's stride is the one in force after it.
+  EXPECT_THAT(WarningsOf("0 stand\n0 gait stride=0.02\n1 walk vx=0.03\n"),
+              ::testing::ElementsAre(::testing::HasSubstr("stride 0.02 m")));
+}
+
+TEST(CommandScriptTest, WarnsWhenMotionComesBeforeAnyNeutralCommand) {
+  EXPECT_THAT(WarningsOf("0 walk vx=0.02\n0.5 stand\n"),
+              ::testing::ElementsAre(::testing::HasSubstr("s.txt:1: motion before any neutral")));
+  // The player sends neutral commands before a first line later than 0.
+  EXPECT_THAT(WarningsOf("1 walk vx=0.02\n1.5 stand\n"), ::testing::IsEmpty());
+}
+
+TEST(CommandScriptTest, WarnsWhenTheScriptNeverStands) {
+  EXPECT_THAT(WarningsOf("0 neutral\n1 walk vx=0.02\n"),
+              ::testing::ElementsAre("s.txt: the script never stands ('<t> stand'): the robot "
+                                     "stays at rest"));
+  EXPECT_THAT(WarningsOf("0 neutral\n1 walk vx=0.02\n", false), ::testing::IsEmpty());
+}
+
 TEST(CommandScriptTest, NextStepTime) {
   auto s = ParseCommandScript("1 walk vx=0.02\n2 walk vx=0.03\n", "s");
   EXPECT_EQ(NextStepTime(s, 0), 1.0);

@@ -1,0 +1,26 @@
+#pragma once
+
+// The command-line helpers every process shares (CLI11): the flags they all take, and the
+// checks that keep a bad number from being half-accepted.
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace hexapod::bus {
+
+/// A check for a number flag: the value must be finite and within [min, max]. The error names
+/// the flag, e.g. "--rate: nan is not a finite number".
+CLI::Validator FiniteRange(double min, double max);
+
+/// Adds --lcm-url with the one help text all processes share.
+CLI::Option* AddLcmUrlFlag(CLI::App& app, std::string* url);
+
+/// Parses the command line. Every floating-point option of `app` and of its subcommands
+/// refuses NaN and infinities, whether or not it has a FiniteRange. Returns the exit code
+/// when the process should stop (--help: 0; a bad flag: non-zero, after printing the error),
+/// and nothing when it should run.
+std::optional<int> ParseFlags(CLI::App& app, int argc, const char* const* argv);
+
+}  // namespace hexapod::bus
