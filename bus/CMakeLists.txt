@@ -7,3 +7,8 @@ target_link_libraries(hexapod_flags PUBLIC CLI11::CLI11)
 add_library(hexapod_bus SHARED lcm_shell.cpp)
 target_include_directories(hexapod_bus PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_flags)
+
+if(HEXAPOD_BUILD_TESTS)
+  hexapod_add_test(NAME bus_sim_clock_test SOURCES test/sim_clock_test.cpp LIBS hexapod_lcmtypes)
+  target_include_directories(bus_sim_clock_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,6 +1,9 @@
 #include "bus/lcm_shell.h"
 
+#include <sys/select.h>
+
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 
@@ -42,6 +45,39 @@ bool IsValidChannelPattern(const std::string& pattern) {
 }
 
 bool HandleFor(lcm::LCM& lcm, int timeout_ms) { return lcm.handleTimeout(timeout_ms) > 0; }
+
+void HandleUntil(lcm::LCM& lcm, int64_t deadline_us) {
+  const int fd = lcm.getFileno();
+  while (!StopRequested()) {
+    const int64_t left = deadline_us - MonotonicMicros();
+    if (left <= 0) return;
+    fd_set fds;
+    FD_ZERO(&fds);
+    FD_SET(fd, &fds);
+    timeval tv{static_cast<time_t>(left / 1000000), static_cast<suseconds_t>(left % 1000000)};
+    const int r = select(fd + 1, &fds, nullptr, nullptr, &tv);
+    if (r > 0) lcm.handle();
+    if (r < 0 && errno != EINTR) return;
+  }
+}
+
+Pacer::Pacer(int64_t period_us) : period_us_(period_us), next_us_(MonotonicMicros() + period_us) {}
+
+void Pacer::WaitAndHandle(lcm::LCM& lcm) {
+  if (period_us_ <= 0) {
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    next_us_ = MonotonicMicros();
+    return;
+  }
+  HandleUntil(lcm, next_us_);
+  next_us_ += period_us_;
+  const int64_t now = MonotonicMicros();
+  if (now > next_us_) {  // fell behind by a whole period: count it and restart the schedule
+    ++overruns_;
+    next_us_ = now + period_us_;
+  }
+}
 
 void InstallStopHandlers() {
   std::signal(SIGINT, OnSignal);

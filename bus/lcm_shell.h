@@ -37,6 +37,31 @@ bool IsValidChannelPattern(const std::string& pattern);
 /// Waits up to `timeout_ms` for one message and dispatches it; returns false on timeout.
 bool HandleFor(lcm::LCM& lcm, int timeout_ms);
 
+/// Dispatches messages as they arrive until the monotonic time `deadline_us`
+/// (MonotonicMicros), or until a stop is requested.
+void HandleUntil(lcm::LCM& lcm, int64_t deadline_us);
+
+/// The one pacing loop: a fixed-period schedule on the monotonic clock, handling messages
+/// while it waits.
+///
+///   bus::Pacer pacer(period_us);
+///   while (!bus::StopRequested()) { DoCycle(); pacer.WaitAndHandle(*lcm); }
+class Pacer {
+ public:
+  /// `period_us` 0: no waiting, messages already queued are handled.
+  explicit Pacer(int64_t period_us);
+  /// Handles messages until the next deadline, then moves it one period on. A deadline
+  /// missed by a whole period restarts the schedule from now (counted in overruns()).
+  void WaitAndHandle(lcm::LCM& lcm);
+  void set_period_us(int64_t period_us) { period_us_ = period_us; }
+  int64_t overruns() const { return overruns_; }
+
+ private:
+  int64_t period_us_;
+  int64_t next_us_;
+  int64_t overruns_ = 0;
+};
+
 /// Installs SIGINT/SIGTERM handlers that set the flag returned by StopRequested().
 void InstallStopHandlers();
 bool StopRequested();

@@ -13,6 +13,10 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME controller_test SOURCES test/controller_test.cpp LIBS hexapod_gait_core)
 endif()
 
+# The controller's settings as flags, for every program that runs it.
+add_library(hexapod_controller_flags STATIC controller_flags.cpp)
+target_link_libraries(hexapod_controller_flags PUBLIC hexapod_gait_core hexapod_flags)
+
 # Runs the Controller over a command script (hexapod-gait-offline and tests).
 add_library(hexapod_gait_offline STATIC script_runner.cpp)
 target_link_libraries(hexapod_gait_offline PUBLIC hexapod_gait_core hexapod_command_script)
@@ -20,7 +24,7 @@ target_link_libraries(hexapod_gait_offline PUBLIC hexapod_gait_core hexapod_comm
 add_executable(hexapod-kin kin_main.cpp)
 target_link_libraries(hexapod-kin PRIVATE hexapod_robot hexapod_flags nlohmann_json::nlohmann_json)
 add_executable(hexapod-gait-offline gait_offline_main.cpp)
-target_link_libraries(hexapod-gait-offline PRIVATE hexapod_gait_offline hexapod_flags)
+target_link_libraries(hexapod-gait-offline PRIVATE hexapod_gait_offline hexapod_controller_flags)
 add_executable(hexapod-gait-drift bench/gait_drift.cpp)
 target_link_libraries(hexapod-gait-drift PRIVATE hexapod_gait_core hexapod_flags)
 
@@ -37,7 +41,7 @@ if(HEXAPOD_BUILD_TESTS)
 endif()
 
 add_executable(hexapod-gait gait_main.cpp)
-target_link_libraries(hexapod-gait PRIVATE hexapod_gait_core hexapod_bus CLI11::CLI11)
+target_link_libraries(hexapod-gait PRIVATE hexapod_controller_flags hexapod_bus)
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME gait_main_test SOURCES test/gait_main_test.cpp LIBS hexapod_bus hexapod_robot NETNS TIMEOUT 120)
   add_dependencies(gait_main_test hexapod-gait)

@@ -2,201 +2,144 @@
 // and HEXAPOD_IMU; publishes HEXAPOD_JOINT_CMD and HEXAPOD_GAIT_STATUS once per tick, and its
 // settings on HEXAPOD_GAIT_CONFIG at the first tick and then once a second (for replay).
 // All logic is in Controller (controller.h); this file parses flags, wires LCM and loops:
-//   wall clock (default): its own fixed-rate timer, utime = wall time;
-//   --lockstep: one tick per new HEXAPOD_JOINT_STATE from the simulator (source SIM), with
-//               state_tick = that state's tick and utime = its sim time.
-
-#include <sys/select.h>
+//   wall clock (default): its own fixed-rate timer (bus::Pacer), utime = wall time;
+//   --lockstep: one tick per next simulator state (bus::SimClock), with state_tick = that
+//               state's tick and utime = its sim time.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/flags.h"
+#include "bus/inbox.h"
 #include "bus/lcm_shell.h"
+#include "bus/sim_clock.h"
 #include "gait_controller/controller.h"
+#include "gait_controller/controller_flags.h"
 
 namespace {
 
 using namespace hexapod;
 
-struct Shell {
-  lcm::LCM* lcm;
-  gait::Controller* controller;
-  bool lockstep = false;
-  gait_config_t config{};     // filled in main; utime and tick set at each publication
-  int64_t config_every = 50;  // ticks: once a second
-  int64_t tick = 0;
-  int64_t last_state_tick = INT64_MIN;
-  int64_t overruns = 0;
-
-  template <typename T>
-  bool Decode(const lcm::ReceiveBuffer* rbuf, T* msg, const char* what) {
-    const bus::DecodeStatus status = bus::SafeDecode(rbuf, msg);
-    if (status == bus::DecodeStatus::kOk) return true;
-    controller->CountReject(std::string(what) + "_" + bus::DecodeStatusName(status));
-    return false;
+class Shell {
+ public:
+  Shell(lcm::LCM& lcm, gait::Controller& controller, gait_config_t config, bool lockstep)
+      : lcm_(lcm), controller_(controller), config_(std::move(config)), lockstep_(lockstep) {
+    config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
   }
 
-  void OnTeleop(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    teleop_cmd_t m;
-    if (Decode(rbuf, &m, "teleop")) controller->OnTeleop(m);
+  // Undecodable messages are counted by the controller, per channel and reason.
+  auto RejectAs(const char* what) {
+    return [this, what](bus::DecodeStatus s) {
+      controller_.CountReject(std::string(what) + "_" + bus::DecodeStatusName(s));
+    };
   }
-  void OnImu(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    imu_t m;
-    if (Decode(rbuf, &m, "imu")) controller->OnImu(m);
-  }
-  void OnJointState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    joint_state_t m;
-    if (!Decode(rbuf, &m, "joint_state")) return;
-    controller->OnJointState(m);
-    // Lockstep: each new simulator tick triggers exactly one controller tick.
-    if (lockstep && m.source == joint_state_t::SOURCE_SIM && m.tick != last_state_tick) {
-      last_state_tick = m.tick;
-      Publish(controller->Tick(tick++, m.utime, m.tick));
+
+  void OnJointState(const joint_state_t& m) {
+    if (!lockstep_) {
+      controller_.OnJointState(m);
+      return;
     }
+    // Lockstep: each next simulator state triggers exactly one controller tick; a simulator
+    // state out of sequence is not the simulator's.
+    const bus::SimClock::Offer offer = sim_clock_.Accept(m.source, m.tick, m.utime);
+    if (offer == bus::SimClock::Offer::kOutOfSequence) {
+      controller_.CountReject("joint_state_out_of_sequence");
+      return;
+    }
+    controller_.OnJointState(m);
+    if (offer == bus::SimClock::Offer::kAdvanced) Tick(m.utime, m.tick);
   }
 
-  void Publish(const joint_cmd_t& cmd) {
-    if (cmd.tick % config_every == 0) {  // before the command, so a log has it first
-      config.utime = cmd.utime;
-      config.tick = cmd.tick;
-      lcm->publish(channels::kGaitConfig, &config);
+  void Tick(int64_t utime, int64_t state_tick = -1) {
+    const joint_cmd_t cmd = controller_.Tick(tick_++, utime, state_tick);
+    if (cmd.tick % config_every_ == 0) {  // before the command, so a log has it first
+      config_.utime = cmd.utime;
+      config_.tick = cmd.tick;
+      lcm_.publish(channels::kGaitConfig, &config_);
     }
-    if (controller->started()) lcm->publish(channels::kJointCmd, &cmd);
-    const gait_status_t status = controller->Status();
-    lcm->publish(channels::kGaitStatus, &status);
+    if (controller_.started()) lcm_.publish(channels::kJointCmd, &cmd);
+    const gait_status_t status = controller_.Status();
+    lcm_.publish(channels::kGaitStatus, &status);
   }
 
-  // Dispatches messages until the monotonic deadline (microseconds).
-  void HandleUntil(int64_t deadline_us) {
-    const int fd = lcm->getFileno();
-    while (!bus::StopRequested()) {
-      const int64_t left = deadline_us - bus::MonotonicMicros();
-      if (left <= 0) return;
-      fd_set fds;
-      FD_ZERO(&fds);
-      FD_SET(fd, &fds);
-      timeval tv{static_cast<time_t>(left / 1000000), static_cast<suseconds_t>(left % 1000000)};
-      const int r = select(fd + 1, &fds, nullptr, nullptr, &tv);
-      if (r > 0) lcm->handle();
-      if (r < 0 && errno != EINTR) return;
-    }
-  }
+  int64_t ticks() const { return tick_; }
+
+ private:
+  lcm::LCM& lcm_;
+  gait::Controller& controller_;
+  gait_config_t config_;  // utime and tick set at each publication
+  bool lockstep_;
+  int64_t config_every_;  // ticks: once a second
+  int64_t tick_ = 0;
+  bus::SimClock sim_clock_;  // lockstep only
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "hexapod-gait: the gait controller. Turns HEXAPOD_TELEOP commands into HEXAPOD_JOINT_CMD at "
-      "a fixed "
-      "rate with the paper's method (differential IK, body manipulation, pair/tripod/wave gaits), "
-      "and "
-      "publishes HEXAPOD_GAIT_STATUS every tick. Safe against bad input: deadman, one driver at a "
-      "time, "
-      "e-stop, validation with reject counters. See gait_controller/README.md."};
-  std::string lcm_url, config = DefaultConfigPath(), ik_mode = "closed";
-  double rate = 0, deadman_s = 0.5, startup_s = 0.5,
-         touchdown_timeout_s = gait::kDefaultTouchdownTimeoutS,
-         touchdown_tolerance_m = gait::kDefaultTouchdownToleranceM;
-  bool lockstep = false, auto_stand = false, no_recentre = false;
+      "hexapod-gait: the gait controller. Turns HEXAPOD_TELEOP commands into HEXAPOD_JOINT_CMD "
+      "at a fixed rate with the paper's method (differential IK, body manipulation, "
+      "pair/tripod/wave gaits), and publishes HEXAPOD_GAIT_STATUS every tick. Safe against bad "
+      "input: deadman, one driver at a time, e-stop, validation with reject counters. See "
+      "gait_controller/README.md."};
+  std::string lcm_url, config = DefaultConfigPath();
+  bool lockstep = false;
+  gait::ControllerFlags flags;
   hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
-  app.add_option("--rate", rate,
-                 "control rate in Hz (default: the description's gait.control_rate, 50)")
-      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
   app.add_flag("--lockstep", lockstep,
-               "tick once per new HEXAPOD_JOINT_STATE from the simulator (source SIM) instead of "
-               "the wall clock");
-  app.add_flag("--auto-stand", auto_stand,
-               "stand up as soon as started, without a teleop stand request");
-  app.add_option("--deadman", deadman_s,
-                 "seconds (converted to ticks) without a new teleop seq before walking stops and "
-                 "the lock frees")
-      ->check(hexapod::bus::FiniteRange(0.001, 60.0))
-      ->capture_default_str();
-  app.add_option("--startup-window", startup_s,
-                 "seconds to wait for a measured joint state before starting from the rest pose")
-      ->check(hexapod::bus::FiniteRange(0.0, 60.0))
-      ->capture_default_str();
-  app.add_option("--ik-mode", ik_mode,
-                 "closed (default: each tick corrects target - FK) or open (the paper's Eq. 2)")
-      ->check(CLI::IsMember({"closed", "open"}))
-      ->capture_default_str();
-  app.add_option("--touchdown-timeout", touchdown_timeout_s,
-                 "seconds a swing may wait at its end for its feet, measured, to reach the "
-                 "ground they were sent to (0: never wait, the paper's fixed timing)")
-      ->check(hexapod::bus::FiniteRange(0.0, 10.0))
-      ->capture_default_str();
-  app.add_option("--touchdown-tolerance", touchdown_tolerance_m,
-                 "metres a measured foot may still be above its commanded touch-down point")
-      ->check(hexapod::bus::FiniteRange(1e-5, 0.05))
-      ->capture_default_str();
-  app.add_flag("--no-recentre", no_recentre,
-               "move the feet by the paper's Table II alone (no stance re-centring: the stance "
-               "drifts when the walk vector or yaw rate changes)");
+               "tick once per next HEXAPOD_JOINT_STATE from the simulator (source SIM) instead "
+               "of the wall clock");
+  gait::AddControllerFlags(app, &flags);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::unique_ptr<lcm::LCM> lcm;
   std::unique_ptr<gait::Controller> controller;
   try {
-    RobotDescription robot = LoadRobotDescription(config);
-    if (rate > 0) robot.gait.control_rate_hz = rate;
+    const RobotDescription robot = gait::WithRate(LoadRobotDescription(config), flags);
     gait::ControllerConfig cfg = gait::ControllerConfig::FromDescription(robot);
-    cfg.SetTimeouts(deadman_s, startup_s);
-    cfg.auto_stand = auto_stand;
-    cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
-    cfg.SetTouchdownTimeout(touchdown_timeout_s);
-    cfg.core.touchdown_tolerance_m = touchdown_tolerance_m;
-    cfg.core.recentre = !no_recentre;
+    gait::ApplyControllerFlags(app, flags, /*only_given=*/false, &cfg);
     controller = std::make_unique<gait::Controller>(robot, cfg);
     lcm.reset(bus::OpenLcm(lcm_url));
-  } catch (const ConfigError& e) {
-    std::cerr << "hexapod-gait: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
     std::cerr << "hexapod-gait: " << e.what() << "\n";
     return 2;
   }
 
-  Shell shell{lcm.get(), controller.get(), lockstep};
-  shell.config = gait::ConfigMessage(controller->config());
-  shell.config.description_path = config;
-  shell.config.description_hash = FileHash(config);
-  shell.config.lockstep = lockstep;
-  shell.config_every = std::max<int64_t>(1, std::llround(controller->config().core.control_rate_hz));
-  lcm->subscribe(channels::kTeleop, &Shell::OnTeleop, &shell);
-  lcm->subscribe(channels::kJointState, &Shell::OnJointState, &shell);
-  lcm->subscribe(channels::kImu, &Shell::OnImu, &shell);
+  gait_config_t config_msg = gait::ConfigMessage(controller->config());
+  config_msg.description_path = config;
+  config_msg.description_hash = FileHash(config);
+  config_msg.lockstep = lockstep;
+  Shell shell(*lcm, *controller, config_msg, lockstep);
+  bus::Inbox<teleop_cmd_t> teleop(
+      *lcm, channels::kTeleop, [&](const teleop_cmd_t& m) { controller->OnTeleop(m); },
+      shell.RejectAs("teleop"));
+  bus::Inbox<joint_state_t> states(
+      *lcm, channels::kJointState, [&](const joint_state_t& m) { shell.OnJointState(m); },
+      shell.RejectAs("joint_state"));
+  bus::Inbox<imu_t> imu(
+      *lcm, channels::kImu, [&](const imu_t& m) { controller->OnImu(m); }, shell.RejectAs("imu"));
   bus::InstallStopHandlers();
   const double hz = controller->config().core.control_rate_hz;
   std::cerr << "hexapod-gait: " << (lockstep ? "lockstep with the simulator" : "wall clock")
             << " at " << hz << " Hz, deadman " << controller->config().deadman_ticks << " ticks\n";
 
-  if (lockstep) {
-    while (!bus::StopRequested()) bus::HandleFor(*lcm, 100);
-  } else {
-    const int64_t period_us = static_cast<int64_t>(std::llround(1e6 / hz));
-    int64_t next = bus::MonotonicMicros() + period_us;
-    while (!bus::StopRequested()) {
-      shell.HandleUntil(next);
-      if (bus::StopRequested()) break;
-      shell.Publish(controller->Tick(shell.tick++, bus::WallTimeMicros()));
-      next += period_us;
-      const int64_t now = bus::MonotonicMicros();
-      if (now > next) {  // fell behind by a whole period: count it and restart the schedule
-        ++shell.overruns;
-        next = now + period_us;
-      }
+  bus::Pacer pacer(lockstep ? 0 : std::llround(1e6 / hz));
+  while (!bus::StopRequested()) {
+    if (lockstep) {
+      bus::HandleFor(*lcm, 100);
+      continue;
     }
+    pacer.WaitAndHandle(*lcm);
+    if (!bus::StopRequested()) shell.Tick(bus::WallTimeMicros());
   }
-  std::cerr << "hexapod-gait: stopped after " << shell.tick << " ticks, " << shell.overruns
+  std::cerr << "hexapod-gait: stopped after " << shell.ticks() << " ticks, " << pacer.overruns()
             << " overruns, " << controller->reject_total() << " rejected inputs\n";
   return 0;
 }

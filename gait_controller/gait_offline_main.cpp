@@ -1,4 +1,4 @@
-// hexapod-gait-offline SCRIPT --csv OUT [--rate HZ]: runs the gait controller over a command
+// hexapod-gait-offline SCRIPT --csv OUT [controller flags]: runs the gait controller over a command
 // script with no bus and writes one CSV row per tick per leg:
 //   tick,leg,phase,lifted,x,y,z,theta1,theta2,theta3
 // (foot = FK of the commanded angles in the centre frame, metres; angles radians; lifted 0/1).
@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "bus/flags.h"
+#include "gait_controller/controller_flags.h"
 #include "gait_controller/script_runner.h"
 
 int main(int argc, char** argv) {
@@ -16,38 +17,25 @@ int main(int argc, char** argv) {
       "hexapod-gait-offline: run the gait controller core over a command script (the format of "
       "teleop/command_script.h) with no bus, one tick per control period, and write the feet and "
       "joints as CSV: tick,leg,phase,lifted,x,y,z,theta1,theta2,theta3 (centre frame, m, rad)."};
-  std::string script_path, csv_path, config = hexapod::DefaultConfigPath(), ik_mode = "closed";
-  double rate = 0;
-  bool start_standing = false, auto_stand = false;
+  std::string script_path, csv_path, config = hexapod::DefaultConfigPath();
+  bool start_standing = false;
+  hexapod::gait::ControllerFlags flags;
   app.add_option("SCRIPT", script_path, "command script")->required();
   app.add_option("--csv", csv_path, "output CSV file ('-' for stdout)")->required();
-  app.add_option("--rate", rate,
-                 "control rate in Hz (default: the description's gait.control_rate)")
-      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
-  app.add_option("--ik-mode", ik_mode,
-                 "closed (default: D corrects target - FK) or open (the paper's Eq. 2)")
-      ->check(CLI::IsMember({"closed", "open"}))
-      ->capture_default_str();
   app.add_flag("--start-standing", start_standing,
                "start from the home (standing) pose instead of the rest pose");
-  app.add_flag("--auto-stand", auto_stand, "stand up at once, without a 'stand' line");
+  hexapod::gait::AddControllerFlags(app, &flags);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   try {
-    const hexapod::RobotDescription robot = hexapod::LoadRobotDescription(config);
+    const hexapod::RobotDescription robot =
+        hexapod::gait::WithRate(hexapod::LoadRobotDescription(config), flags);
     hexapod::gait::ControllerConfig cfg = hexapod::gait::ControllerConfig::FromDescription(robot);
-    if (rate > 0) {
-      hexapod::RobotDescription r = robot;
-      r.gait.control_rate_hz = rate;
-      cfg = hexapod::gait::ControllerConfig::FromDescription(r);
-    }
-    cfg.core.ik_mode =
-        ik_mode == "open" ? hexapod::gait::IkMode::kOpenLoop : hexapod::gait::IkMode::kClosedLoop;
-    cfg.auto_stand = auto_stand;
+    hexapod::gait::ApplyControllerFlags(app, flags, /*only_given=*/false, &cfg);
     const hexapod::teleop::CommandScript script = hexapod::teleop::LoadCommandScript(script_path);
     for (const std::string& w : hexapod::teleop::ScriptWarnings(
-             script, script_path, robot.gait.stride_m, !auto_stand && !start_standing))
+             script, script_path, robot.gait.stride_m, !flags.auto_stand && !start_standing))
       std::cerr << "hexapod-gait-offline: warning: " << w << "\n";
     hexapod::gait::Controller controller(robot, cfg);
 

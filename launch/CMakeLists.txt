@@ -2,13 +2,18 @@
 add_library(hexapod_launch_core STATIC profile.cpp)
 target_include_directories(hexapod_launch_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_launch_core PRIVATE tomlplusplus::tomlplusplus)
+# The supervisor: child processes, restarts, ordered stop (shell code, tested with sh).
+add_library(hexapod_supervisor STATIC child_process.cpp supervisor.cpp)
+target_link_libraries(hexapod_supervisor PUBLIC hexapod_launch_core)
 
 add_executable(hexapod-launch main.cpp)
-target_link_libraries(hexapod-launch PRIVATE hexapod_launch_core hexapod_flags)
+target_link_libraries(hexapod-launch PRIVATE hexapod_supervisor hexapod_flags)
 target_compile_definitions(hexapod-launch PRIVATE HEXAPOD_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles")
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME launch_profile_test SOURCES test/profile_test.cpp LIBS hexapod_launch_core)
+  hexapod_add_test(NAME launch_supervisor_core_test SOURCES test/supervisor_test.cpp
+                   LIBS hexapod_supervisor)
   hexapod_add_script_test(NAME launch_supervisor_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/supervisor_test.sh TIMEOUT 120)
 endif()
 

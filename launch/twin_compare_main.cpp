@@ -9,6 +9,7 @@
 
 #include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "launch/twin_compare.h"
 
@@ -34,25 +35,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   hexapod::launch::TwinComparer comparer;
-  int64_t rejected = 0;
-  struct Handler {
-    hexapod::launch::TwinComparer* comparer;
-    int64_t* rejected;
-    void On(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-      hexapod::joint_state_t s;
-      if (hexapod::bus::SafeDecode(rbuf, &s) != hexapod::bus::DecodeStatus::kOk) {
-        ++*rejected;
-        return;
-      }
-      comparer->Add(s);
-    }
-  } handler{&comparer, &rejected};
-  lcm->subscribe(hexapod::channels::kJointState, &Handler::On, &handler);
+  hexapod::bus::Inbox<hexapod::joint_state_t> states(
+      *lcm, hexapod::channels::kJointState,
+      [&](const hexapod::joint_state_t& s) { comparer.Add(s); });
   hexapod::bus::InstallStopHandlers();
 
   auto print = [&](const hexapod::launch::TwinStats& s) {
     std::cout << "twin: " << s.pairs << " pairs, rms " << s.rms_rad << " rad, max " << s.max_abs_rad
-              << " rad, rejected " << rejected << std::endl;
+              << " rad, rejected " << states.undecodable() << std::endl;
   };
   const int64_t start = hexapod::bus::MonotonicMicros();
   int64_t next_report = start + static_cast<int64_t>(report_period_s * 1e6);
@@ -73,7 +63,7 @@ int main(int argc, char** argv) {
                         {"max_abs_rad", s.max_abs_rad},
                         {"max_abs_per_joint_rad", s.max_abs_per_joint_rad},
                         {"rms_per_joint_rad", s.rms_per_joint_rad},
-                        {"rejected", rejected}};
+                        {"rejected", states.undecodable()}};
     std::ofstream(json_path) << j.dump(2) << "\n";
   }
   return 0;

@@ -10,6 +10,7 @@
 
 #include "bus/flags.h"
 #include "bus/channels.h"
+#include "gait_controller/controller_flags.h"
 #include "logger/export.h"
 #include "logger/plot.h"
 #include "logger/recorder.h"
@@ -141,13 +142,7 @@ int Main(int argc, char** argv) {
   // replay
   std::string replay_log;
   ReplayOptions replay_options;
-  double replay_rate = 0;
-  std::string ik_mode;
-  bool auto_stand = false, recentre = true;
-  double deadman_s = 0.5;
-  double startup_window_s = 0.5;
-  double touchdown_timeout_s = gait::kDefaultTouchdownTimeoutS,
-         touchdown_tolerance_m = gait::kDefaultTouchdownToleranceM;
+  gait::ControllerFlags controller_flags;  // the recorded run's, where the log has none
   CLI::App* replay = app.add_subcommand(
       "replay",
       "Recompute every HEXAPOD_JOINT_CMD of LOG with the gait controller core, fed the logged "
@@ -165,31 +160,7 @@ int Main(int argc, char** argv) {
   replay->add_option("--write", replay_options.write_path,
                      "Write the log with the recomputed joint commands and gait status here "
                      "(to update a golden log on purpose)");
-  replay
-      ->add_option("--rate", replay_rate,
-                   "Control rate of the recorded run, Hz (default: the log's HEXAPOD_GAIT_CONFIG, "
-                   "else the commands' period_s)")
-      ->check(hexapod::bus::FiniteRange(1.0, 1000.0));
-  replay->add_option("--ik-mode", ik_mode, "closed (default) or open, as hexapod-gait ran")
-      ->check(CLI::IsMember({"closed", "open"}));
-  replay->add_flag("--auto-stand,!--no-auto-stand", auto_stand,
-                   "The recorded run stood up without a request (or not)");
-  replay->add_option("--deadman", deadman_s, "Deadman timeout of the recorded run, s")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.001, 60.0));
-  replay->add_option("--startup-window", startup_window_s, "Start-up window of the recorded run, s")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.0, 60.0));
-  replay->add_flag("--recentre,!--no-recentre", recentre,
-                   "The recorded run re-centred the stance (or not)");
-  replay->add_option("--touchdown-timeout", touchdown_timeout_s,
-                     "Touch-down timeout of the recorded run, s (0: it did not wait)")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.0, 10.0));
-  replay->add_option("--touchdown-tolerance", touchdown_tolerance_m,
-                     "Touch-down tolerance of the recorded run, m")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(1e-5, 0.05));
+  gait::AddControllerFlags(*replay, &controller_flags);
 
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
@@ -231,7 +202,7 @@ int Main(int argc, char** argv) {
     RobotDescription robot = LoadRobotDescription(description);
     // The recorded run's settings (its HEXAPOD_GAIT_CONFIG when the controller published
     // one); flags given here override them one by one.
-    RecordedSettings recorded = RecordedConfig(replay_log, &robot, replay_rate);
+    RecordedSettings recorded = RecordedConfig(replay_log, &robot, controller_flags.rate_hz);
     gait::ControllerConfig& cfg = recorded.config;
     const bool logged = recorded.from_log;
     if (logged)
@@ -245,15 +216,7 @@ int Main(int argc, char** argv) {
                    "hexapod-log: warning: the run used another robot description (%s) than %s\n",
                    recorded.message->description_path.c_str(), description.c_str());
     }
-    if (replay->count("--ik-mode"))
-      cfg.core.ik_mode = ik_mode == "open" ? gait::IkMode::kOpenLoop : gait::IkMode::kClosedLoop;
-    if (replay->count("--auto-stand")) cfg.auto_stand = auto_stand;
-    if (!logged || replay->count("--deadman")) cfg.SetDeadman(deadman_s);
-    if (!logged || replay->count("--startup-window")) cfg.SetStartupWindow(startup_window_s);
-    if (!logged || replay->count("--touchdown-timeout")) cfg.SetTouchdownTimeout(touchdown_timeout_s);
-    if (!logged || replay->count("--touchdown-tolerance"))
-      cfg.core.touchdown_tolerance_m = touchdown_tolerance_m;
-    if (replay->count("--recentre")) cfg.core.recentre = recentre;
+    gait::ApplyControllerFlags(*replay, controller_flags, /*only_given=*/logged, &cfg);
     const auto start = std::chrono::steady_clock::now();
     const ReplayResult result = Replay(replay_log, robot, cfg, replay_options);
     const double cpu_s =

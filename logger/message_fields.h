@@ -17,16 +17,7 @@
 
 #include "bus/channels.h"
 #include "bus/decode.h"
-#include "hexapod/gait_config_t.hpp"
-#include "hexapod/gait_status_t.hpp"
-#include "hexapod/gamepad_t.hpp"
-#include "hexapod/gps_t.hpp"
-#include "hexapod/imu_t.hpp"
-#include "hexapod/joint_cmd_t.hpp"
-#include "hexapod/joint_state_t.hpp"
-#include "hexapod/servo_status_t.hpp"
-#include "hexapod/sim_truth_t.hpp"
-#include "hexapod/teleop_cmd_t.hpp"
+#include "bus/message_types.h"
 
 namespace hexapod::logger {
 
@@ -202,21 +193,7 @@ void VisitFields(const teleop_cmd_t& m, V& v) {
   v.Field("mode_request", m.mode_request);
 }
 
-/// Every message type of the package, each with the channel it is normally published on.
-/// Calls `f.template operator()<T>(channel)` for each; stops early when f returns true.
-template <class F>
-bool ForEachMessageType(F&& f) {
-  return f.template operator()<gamepad_t>(channels::kGamepad) ||
-         f.template operator()<teleop_cmd_t>(channels::kTeleop) ||
-         f.template operator()<joint_cmd_t>(channels::kJointCmd) ||
-         f.template operator()<gait_status_t>(channels::kGaitStatus) ||
-         f.template operator()<gait_config_t>(channels::kGaitConfig) ||
-         f.template operator()<joint_state_t>(channels::kJointState) ||
-         f.template operator()<imu_t>(channels::kImu) ||
-         f.template operator()<gps_t>(channels::kGps) ||
-         f.template operator()<sim_truth_t>(channels::kSimTruth) ||
-         f.template operator()<servo_status_t>(channels::kServoStatus);
-}
+using bus::ForEachMessageType;  // bus/message_types.h
 
 /// The type's fingerprint as it appears in the first 8 bytes of an encoded message.
 int64_t FingerprintOf(const void* data, int size);

@@ -1,5 +1,6 @@
 #include "robot_model/description.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -18,6 +19,25 @@ double RobotDescription::TotalMassKg() const {
 
 double RobotDescription::MaxJointStepRad() const {
   return servo.no_load_speed_rad_s / gait.control_rate_hz;
+}
+
+RobotDescription::CommandedJoint RobotDescription::CheckCommandedJoint(int joint,
+                                                                      double rad) const {
+  constexpr double kRoundingRad = 1e-9;
+  if (!std::isfinite(rad)) return CommandedJoint::kNonFinite;
+  if (rad < joint_min_rad[joint % kJointsPerLeg] - kRoundingRad) return CommandedJoint::kBelowLimit;
+  if (rad > joint_max_rad[joint % kJointsPerLeg] + kRoundingRad) return CommandedJoint::kAboveLimit;
+  return CommandedJoint::kOk;
+}
+
+const char* CommandedJointProblem(RobotDescription::CommandedJoint check) {
+  switch (check) {
+    case RobotDescription::CommandedJoint::kOk: return "";
+    case RobotDescription::CommandedJoint::kNonFinite: return "is not finite";
+    case RobotDescription::CommandedJoint::kBelowLimit: return "is below its limit";
+    case RobotDescription::CommandedJoint::kAboveLimit: return "is above its limit";
+  }
+  return "";
 }
 
 RobotDescription ParseRobotDescription(std::string_view toml_text, std::string_view source) {

@@ -82,7 +82,16 @@ struct RobotDescription {
   double TotalMassKg() const;
   /// Largest angle a servo can travel in one control tick at no load, radians.
   double MaxJointStepRad() const;
+
+  /// Whether a commanded angle of joint `joint` (0..17, leg-major) is one the controller can
+  /// send: finite and within the joint's limits, 1e-9 rad of rounding allowed. The servo
+  /// driver and the simulator refuse a command with any joint that is not.
+  enum class CommandedJoint { kOk, kNonFinite, kBelowLimit, kAboveLimit };
+  CommandedJoint CheckCommandedJoint(int joint, double rad) const;
 };
+
+/// "is not finite", "is below its limit", "is above its limit" ("" for kOk).
+const char* CommandedJointProblem(RobotDescription::CommandedJoint check);
 
 /// Parses a description from TOML text. `source` names the text in error messages.
 /// Throws ConfigError naming the key and the value on a missing key, a wrong type, a

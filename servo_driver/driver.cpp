@@ -155,16 +155,19 @@ bool ServoDriver::OnCommand(const JointCommand& command, int64_t now_us) {
     command_rx_us_ = now_us;
     return true;
   }
+  // The controller's output guard keeps every joint within the description's limits; a
+  // command beyond them comes from somewhere else: refused whole, not clamped, so that no
+  // part of it moves a servo.
   for (int j = 0; j < kNumJoints; ++j) {
-    if (!std::isfinite(command.position[j])) {
-      ++status_.commands_rejected;
-      const int64_t n = status_.commands_rejected;
-      if (n == 1 || n % 100 == 0) {
-        Event("rejected command tick " + std::to_string(command.tick) + ": " + JointName(j) +
-              " is not finite (" + std::to_string(n) + " rejected so far)");
-      }
-      return false;
+    const auto check = robot_.CheckCommandedJoint(j, command.position[j]);
+    if (check == RobotDescription::CommandedJoint::kOk) continue;
+    ++status_.commands_rejected;
+    const int64_t n = status_.commands_rejected;
+    if (n == 1 || n % 100 == 0) {
+      Event("rejected command tick " + std::to_string(command.tick) + ": " + JointName(j) + " " +
+            CommandedJointProblem(check) + " (" + std::to_string(n) + " rejected so far)");
     }
+    return false;
   }
   JointCommand c = command;
   bool clamped = false;
@@ -185,7 +188,6 @@ bool ServoDriver::OnCommand(const JointCommand& command, int64_t now_us) {
 
 CycleOutput ServoDriver::Cycle(int64_t now_us) {
   CycleOutput out;
-  events_.clear();
   double dt_s = last_cycle_us_ < 0 ? 0.0 : (now_us - last_cycle_us_) * 1e-6;
   dt_s = std::clamp(dt_s, 0.0, 0.1);  // a stalled process never earns a big step
   last_cycle_us_ = now_us;
@@ -242,8 +244,10 @@ CycleOutput ServoDriver::Cycle(int64_t now_us) {
   }
   out.feedback.cmd_tick = last_written_tick_;
   status_.counters = client_.counters();
+  // Events since the last cycle, OnCommand's included.
   out.status_due = slow || !events_.empty();
-  out.events = events_;
+  out.events = std::move(events_);
+  events_.clear();
   return out;
 }
 

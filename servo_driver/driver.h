@@ -113,7 +113,7 @@ struct DriverStatus {
 struct CycleOutput {
   JointFeedback feedback;
   bool status_due = false;  // publish the status now (slow-read cycle or something happened)
-  std::vector<std::string> events;  // what happened this cycle, for the log
+  std::vector<std::string> events;  // what happened since the last cycle, for the log
 };
 
 class ServoDriver {

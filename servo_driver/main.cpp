@@ -11,12 +11,13 @@
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/inbox.h"
 #include "bus/lcm_shell.h"
+#include "bus/publisher.h"
 #include "robot_model/description.h"
 #include "servo_driver/calibration.h"
 #include "servo_driver/driver.h"
@@ -40,24 +41,6 @@ struct Options {
   bool stats = false;
   bool quiet = false;
   DriverConfig driver;
-};
-
-class CommandHandler {
- public:
-  explicit CommandHandler(ServoDriver* driver) : driver_(driver) {}
-  void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    hexapod::joint_cmd_t msg;
-    if (bus::SafeDecode(rbuf, &msg) != bus::DecodeStatus::kOk) {
-      ++undecodable_;
-      return;
-    }
-    driver_->OnCommand(FromLcm(msg), bus::MonotonicMicros());
-  }
-  int64_t undecodable() const { return undecodable_; }
-
- private:
-  ServoDriver* driver_;
-  int64_t undecodable_ = 0;
 };
 
 void Log(const std::string& text) {
@@ -167,36 +150,31 @@ int Main(int argc, char** argv) {
   ServoDriver driver(robot, cal, o.driver, serial, timing);
 
   std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(o.lcm_url));
-  CommandHandler handler(&driver);
-  lcm->subscribe(channels::kJointCmd, &CommandHandler::OnMessage, &handler);
+  bus::Inbox<joint_cmd_t> commands(*lcm, channels::kJointCmd, [&](const joint_cmd_t& m) {
+    driver.OnCommand(FromLcm(m), bus::MonotonicMicros());
+  });
+  bus::NumberedPublisher<joint_state_t> states(*lcm, channels::kJointState);
+  bus::NumberedPublisher<servo_status_t> statuses(*lcm, channels::kServoStatus);
   bus::InstallStopHandlers();
 
   const int64_t period_us = o.rate_hz > 0 ? static_cast<int64_t>(1e6 / o.rate_hz) : 0;
   const int64_t start_us = bus::MonotonicMicros();
-  int64_t next_us = start_us;
-  int64_t state_seq = 0, status_seq = 0;
+  bus::Pacer pacer(period_us);
   std::vector<int64_t> cost_us;  // Cycle() + publishing, per running cycle
   int64_t running_since_us = 0, running_until_us = 0;
   std::string latency_note;
-  const int lcm_fd = lcm->getFileno();
-  (void)lcm_fd;
 
   while (!bus::StopRequested()) {
     const int64_t now = bus::MonotonicMicros();
     if (o.duration_s > 0 && now - start_us >= o.duration_s * 1e6) break;
-    while (lcm->handleTimeout(0) > 0) {
-    }
     const int64_t t0 = bus::MonotonicMicros();
     const CycleOutput out = driver.Cycle(t0);
     const int64_t wall = bus::WallTimeMicros();
     // Every cycle, also while the port is lost (then every joint is invalid): silence
     // would look like a dead driver.
-    const auto state = ToJointState(out.feedback, wall, state_seq++);
-    lcm->publish(channels::kJointState, &state);
+    states.Publish(ToJointState(out.feedback, wall));
     if (out.status_due) {
-      const auto status =
-          ToServoStatus(driver.status(), o.port, wall, status_seq++, handler.undecodable());
-      lcm->publish(channels::kServoStatus, &status);
+      statuses.Publish(ToServoStatus(driver.status(), o.port, wall, commands.undecodable()));
     }
     const int64_t t1 = bus::MonotonicMicros();
     if (o.stats && driver.status().state != DriverState::kStarting) {
@@ -211,20 +189,10 @@ int Main(int argc, char** argv) {
         if (!latency_note.empty()) Log("low latency: " + latency_note);
       }
     }
-    // Wait for the next cycle, handling commands as they come.
-    // Without a port there is nothing to pace against: idle at 100 Hz at most.
-    const int64_t period =
-        driver.status().port_open ? period_us : std::max<int64_t>(period_us, 10000);
-    next_us = period > 0 ? std::max(next_us + period, t1 - period) : t1;
-    while (!bus::StopRequested()) {
-      const int64_t left = next_us - bus::MonotonicMicros();
-      if (left <= 0) break;
-      if (left >= 1000) {
-        bus::HandleFor(*lcm, static_cast<int>(left / 1000));
-      } else {
-        std::this_thread::sleep_for(std::chrono::microseconds(left));
-      }
-    }
+    // Wait for the next cycle, handling commands as they come. Without a port there is
+    // nothing to pace against: idle at 100 Hz at most.
+    pacer.set_period_us(driver.status().port_open ? period_us : std::max<int64_t>(period_us, 10000));
+    pacer.WaitAndHandle(*lcm);
   }
 
   if (o.stats) {

@@ -13,10 +13,9 @@ JointCommand FromLcm(const hexapod::joint_cmd_t& msg) {
   return c;
 }
 
-hexapod::joint_state_t ToJointState(const JointFeedback& f, int64_t utime, int64_t seq) {
+hexapod::joint_state_t ToJointState(const JointFeedback& f, int64_t utime) {
   hexapod::joint_state_t m{};
   m.utime = utime;
-  m.seq = seq;
   m.source = hexapod::joint_state_t::SOURCE_HARDWARE;
   m.tick = -1;
   m.cmd_tick = f.cmd_tick;
@@ -33,10 +32,9 @@ hexapod::joint_state_t ToJointState(const JointFeedback& f, int64_t utime, int64
 }
 
 hexapod::servo_status_t ToServoStatus(const DriverStatus& s, const std::string& port, int64_t utime,
-                                      int64_t seq, int64_t extra_rejected) {
+                                      int64_t undecodable) {
   hexapod::servo_status_t m{};
   m.utime = utime;
-  m.seq = seq;
   m.port = port;
   m.port_open = s.port_open;
   m.torque_enabled = s.torque_enabled;
@@ -57,8 +55,8 @@ hexapod::servo_status_t ToServoStatus(const DriverStatus& s, const std::string& 
   m.port_errors = s.counters.port_errors;
   m.cycles = s.cycles;
   m.cycle_rate_hz = s.cycle_rate_hz;
-  m.commands_received = s.commands_received + extra_rejected;
-  m.commands_rejected = s.commands_rejected + extra_rejected;
+  m.commands_received = s.commands_received + undecodable;
+  m.commands_rejected = s.commands_rejected + undecodable;
   m.commands_clamped = s.commands_clamped;
   m.fault_latched = s.fault_latched;
   m.last_event = s.last_event;

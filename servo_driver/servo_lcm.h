@@ -15,11 +15,13 @@ namespace hexapod::servo {
 
 JointCommand FromLcm(const hexapod::joint_cmd_t& msg);
 
-/// HEXAPOD_JOINT_STATE with source = SOURCE_HARDWARE, tick = -1.
-hexapod::joint_state_t ToJointState(const JointFeedback& feedback, int64_t utime, int64_t seq);
+/// HEXAPOD_JOINT_STATE with source = SOURCE_HARDWARE, tick = -1 (`seq` left for the
+/// publisher to number, bus/publisher.h).
+hexapod::joint_state_t ToJointState(const JointFeedback& feedback, int64_t utime);
 
-/// HEXAPOD_SERVO_STATUS; `extra_rejected` adds commands the shell could not even decode.
+/// HEXAPOD_SERVO_STATUS (`seq` left for the publisher); `undecodable` adds the commands the
+/// shell could not even decode to commands_received and commands_rejected.
 hexapod::servo_status_t ToServoStatus(const DriverStatus& status, const std::string& port,
-                                      int64_t utime, int64_t seq, int64_t extra_rejected);
+                                      int64_t utime, int64_t undecodable);
 
 }  // namespace hexapod::servo

@@ -3,18 +3,18 @@
 // controller. See sim_ode/README.md.
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/inbox.h"
 #include "bus/lcm_shell.h"
+#include "bus/publisher.h"
 #include "robot_model/description.h"
 #include "sim_ode/sim_config.h"
 #include "sim_ode/sim_lcm.h"
@@ -40,50 +40,26 @@ struct Options {
   bool quiet = false;
 };
 
-// Receives HEXAPOD_JOINT_CMD; keeps the newest decodable message and counts the rest.
-class CommandInbox {
+// Numbers and publishes what the simulator observed each tick.
+class ObservationPublisher {
  public:
-  void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    hexapod::joint_cmd_t msg;
-    if (bus::SafeDecode(rbuf, &msg) != bus::DecodeStatus::kOk) {
-      ++malformed_;
-      return;
-    }
-    ++received_;
-    latest_ = msg;
-  }
-  std::optional<hexapod::joint_cmd_t> Take() {
-    auto out = latest_;
-    latest_.reset();
-    return out;
-  }
-  int64_t received() const { return received_; }
-  int64_t malformed() const { return malformed_; }
-
- private:
-  std::optional<hexapod::joint_cmd_t> latest_;
-  int64_t received_ = 0, malformed_ = 0;
-};
-
-class Publisher {
- public:
-  explicit Publisher(lcm::LCM& lcm) : lcm_(lcm) {}
+  explicit ObservationPublisher(lcm::LCM& lcm)
+      : states_(lcm, channels::kJointState),
+        imu_(lcm, channels::kImu),
+        truth_(lcm, channels::kSimTruth),
+        gps_(lcm, channels::kGps) {}
   void Publish(const Observation& o) {
-    const auto js = ToJointState(o, seq_js_++);
-    lcm_.publish(channels::kJointState, &js);
-    const auto imu = ToImu(o, seq_imu_++);
-    lcm_.publish(channels::kImu, &imu);
-    const auto truth = ToTruth(o, seq_truth_++);
-    lcm_.publish(channels::kSimTruth, &truth);
-    if (o.gps) {
-      const auto gps = ToGps(o, seq_gps_++);
-      lcm_.publish(channels::kGps, &gps);
-    }
+    states_.Publish(ToJointState(o));
+    imu_.Publish(ToImu(o));
+    truth_.Publish(ToTruth(o));
+    if (o.gps) gps_.Publish(ToGps(o));
   }
 
  private:
-  lcm::LCM& lcm_;
-  int64_t seq_js_ = 0, seq_imu_ = 0, seq_truth_ = 0, seq_gps_ = 0;
+  bus::NumberedPublisher<joint_state_t> states_;
+  bus::NumberedPublisher<imu_t> imu_;
+  bus::NumberedPublisher<sim_truth_t> truth_;
+  bus::NumberedPublisher<gps_t> gps_;
 };
 
 int Run(const Options& opt) {
@@ -98,9 +74,10 @@ int Run(const Options& opt) {
   const double speed = opt.speed.value_or(opt.lockstep ? 0.0 : 1.0);
 
   std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(opt.lcm_url));
-  CommandInbox inbox;
-  lcm->subscribe(channels::kJointCmd, &CommandInbox::OnMessage, &inbox);
-  Publisher publisher(*lcm);
+  std::optional<joint_cmd_t> latest;  // the newest command since the last look
+  bus::Inbox<joint_cmd_t> commands(*lcm, channels::kJointCmd,
+                                   [&](const joint_cmd_t& m) { latest = m; });
+  ObservationPublisher publisher(*lcm);
   bus::InstallStopHandlers();
 
   Simulator sim(robot, config, start);
@@ -123,20 +100,16 @@ int Run(const Options& opt) {
   publisher.Publish(sim.observation());
   while (!done()) {
     if (opt.lockstep) {
-      // Wait for the controller's answer to the state of this tick.
+      // Lockstep (bus/sim_clock.h): the controller answers the state of tick n with the
+      // command whose state_tick is n; wait for it, hold the last command on a timeout.
       const int64_t deadline = bus::MonotonicMicros() + std::llround(opt.lockstep_timeout_s * 1e6);
-      std::optional<hexapod::joint_cmd_t> answer;
-      while (!answer && !bus::StopRequested()) {
-        const int64_t left_us = deadline - bus::MonotonicMicros();
-        if (left_us <= 0) break;
-        bus::HandleFor(*lcm, static_cast<int>(std::max<int64_t>(1, left_us / 1000)));
-        if (auto msg = inbox.Take()) {
-          if (msg->state_tick == sim.tick()) {
-            answer = msg;
-          } else {
-            ++run.commands_stale;
-          }
-        }
+      std::optional<joint_cmd_t> answer;
+      while (!answer && !bus::StopRequested() && bus::MonotonicMicros() < deadline) {
+        bus::HandleFor(*lcm, static_cast<int>(
+                                 std::max<int64_t>(1, (deadline - bus::MonotonicMicros()) / 1000)));
+        if (latest && latest->state_tick == sim.tick()) answer = latest;
+        if (latest && !answer) ++run.commands_stale;
+        latest.reset();
       }
       if (bus::StopRequested()) break;
       if (answer) {
@@ -147,27 +120,17 @@ int Run(const Options& opt) {
     } else {
       while (bus::HandleFor(*lcm, 0)) {
       }
-      if (auto msg = inbox.Take()) sim.ApplyCommand(FromLcm(*msg));
+      if (latest) sim.ApplyCommand(FromLcm(*latest));
+      latest.reset();
     }
     sim.StepPeriod();
-    if (speed > 0) {
-      // Pace: sim time t is due at wall time t0 + t / speed; handle messages while waiting.
-      const int64_t due = t0 + std::llround(sim.time_s() / speed * 1e6);
-      for (int64_t now = bus::MonotonicMicros(); now < due && !bus::StopRequested();
-           now = bus::MonotonicMicros()) {
-        const int64_t left_ms = (due - now) / 1000;
-        if (left_ms >= 1) {
-          bus::HandleFor(*lcm, static_cast<int>(left_ms));
-        } else {
-          std::this_thread::sleep_for(std::chrono::microseconds(due - now));
-        }
-      }
-    }
+    // Pace: sim time t is due at wall time t0 + t / speed; messages are handled meanwhile.
+    if (speed > 0) bus::HandleUntil(*lcm, t0 + std::llround(sim.time_s() / speed * 1e6));
     publisher.Publish(sim.observation());
   }
   run.wall_time_s = static_cast<double>(bus::MonotonicMicros() - t0) * 1e-6;
-  run.commands_received = inbox.received();
-  run.commands_malformed = inbox.malformed();
+  run.commands_received = commands.received();
+  run.commands_malformed = commands.undecodable();
 
   if (!opt.quiet) std::fputs(SummaryText(sim, run).c_str(), stdout);
   if (!opt.summary_path.empty()) {

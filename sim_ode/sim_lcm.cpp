@@ -28,10 +28,9 @@ JointCommand FromLcm(const hexapod::joint_cmd_t& msg) {
   return c;
 }
 
-hexapod::joint_state_t ToJointState(const Observation& o, int64_t seq) {
+hexapod::joint_state_t ToJointState(const Observation& o) {
   hexapod::joint_state_t m{};
   m.utime = SimMicros(o.time_s);
-  m.seq = seq;
   m.source = hexapod::joint_state_t::SOURCE_SIM;
   m.tick = o.tick;
   m.cmd_tick = o.cmd_tick;
@@ -44,10 +43,9 @@ hexapod::joint_state_t ToJointState(const Observation& o, int64_t seq) {
   return m;
 }
 
-hexapod::imu_t ToImu(const Observation& o, int64_t seq) {
+hexapod::imu_t ToImu(const Observation& o) {
   hexapod::imu_t m{};
   m.utime = SimMicros(o.time_s);
-  m.seq = seq;
   Copy3(o.imu.accel, m.accel);
   Copy3(o.imu.gyro, m.gyro);
   CopyQuat(o.imu.orientation, m.orientation);
@@ -56,11 +54,10 @@ hexapod::imu_t ToImu(const Observation& o, int64_t seq) {
   return m;
 }
 
-hexapod::gps_t ToGps(const Observation& o, int64_t seq) {
+hexapod::gps_t ToGps(const Observation& o) {
   const GpsReading& g = o.gps.value();
   hexapod::gps_t m{};
   m.utime = SimMicros(o.time_s);
-  m.seq = seq;
   m.fix = g.fix;
   m.latitude = g.latitude_deg;
   m.longitude = g.longitude_deg;
@@ -70,11 +67,10 @@ hexapod::gps_t ToGps(const Observation& o, int64_t seq) {
   return m;
 }
 
-hexapod::sim_truth_t ToTruth(const Observation& o, int64_t seq) {
+hexapod::sim_truth_t ToTruth(const Observation& o) {
   const Truth& t = o.truth;
   hexapod::sim_truth_t m{};
   m.utime = SimMicros(o.time_s);
-  m.seq = seq;
   m.tick = o.tick;
   Copy3(t.body.position, m.position);
   CopyQuat(t.body.orientation, m.orientation);

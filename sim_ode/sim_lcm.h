@@ -2,7 +2,7 @@
 
 // Translation between the simulator core's values and the LCM messages (Drake's *_lcm.h
 // split): no socket, no clock. Every message is stamped with sim time (utime, µs) and the
-// tick; `seq` counts messages per channel.
+// tick; `seq` is left 0 for the publisher to number (bus/publisher.h).
 
 #include <cstdint>
 
@@ -20,10 +20,10 @@ int64_t SimMicros(double time_s);
 
 JointCommand FromLcm(const hexapod::joint_cmd_t& msg);
 
-hexapod::joint_state_t ToJointState(const Observation& o, int64_t seq);
-hexapod::imu_t ToImu(const Observation& o, int64_t seq);
+hexapod::joint_state_t ToJointState(const Observation& o);
+hexapod::imu_t ToImu(const Observation& o);
 /// Precondition: o.gps has a value.
-hexapod::gps_t ToGps(const Observation& o, int64_t seq);
-hexapod::sim_truth_t ToTruth(const Observation& o, int64_t seq);
+hexapod::gps_t ToGps(const Observation& o);
+hexapod::sim_truth_t ToTruth(const Observation& o);
 
 }  // namespace hexapod::sim

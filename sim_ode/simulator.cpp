@@ -57,10 +57,16 @@ Simulator::~Simulator() = default;
 double Simulator::time_s() const { return static_cast<double>(tick_) * period_s_; }
 
 CommandResult Simulator::ApplyCommand(const JointCommand& cmd) {
-  for (double v : cmd.position) {
-    if (!std::isfinite(v)) {
-      ++counters_.rejected_non_finite;
-      return CommandResult::kRejectedNonFinite;
+  for (int i = 0; i < kNumJoints; ++i) {
+    switch (robot_.CheckCommandedJoint(i, cmd.position[i])) {
+      case RobotDescription::CommandedJoint::kOk:
+        continue;
+      case RobotDescription::CommandedJoint::kNonFinite:
+        ++counters_.rejected_non_finite;
+        return CommandResult::kRejected;
+      default:
+        ++counters_.rejected_outside_limits;
+        return CommandResult::kRejected;
     }
   }
   int clamped = 0;

@@ -39,9 +39,11 @@ struct JointCommand {
 };
 
 enum class CommandResult {
-  kApplied,           // every goal within the limits
-  kAppliedClamped,    // applied, some goals clamped to the limits
-  kRejectedNonFinite  // a NaN or infinity: the whole command is dropped, old goals held
+  kApplied,         // every goal within the limits
+  kAppliedClamped,  // applied, some goals clamped onto the limits (by at most 1e-9 rad)
+  kRejected,        // a NaN, an infinity or a joint beyond the description's limits
+                    // (RobotDescription::CheckCommandedJoint): dropped whole, old goals held,
+                    // as the servo driver does
 };
 
 struct JointReading {
@@ -90,6 +92,7 @@ struct CommandCounters {
   int64_t clamped_commands = 0;  // commands with at least one clamped goal
   int64_t clamped_joints = 0;    // joint goals clamped, summed
   int64_t rejected_non_finite = 0;
+  int64_t rejected_outside_limits = 0;  // a finite joint beyond the description's limits
 };
 
 /// Run statistics (the summary printed at exit).

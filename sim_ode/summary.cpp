@@ -33,6 +33,7 @@ std::string SummaryJson(const Simulator& sim, const RunInfo& run) {
                    {"clamped_commands", c.clamped_commands},
                    {"clamped_joints", c.clamped_joints},
                    {"rejected_non_finite", c.rejected_non_finite},
+                   {"rejected_outside_limits", c.rejected_outside_limits},
                    {"malformed", run.commands_malformed},
                    {"stale", run.commands_stale},
                    {"lockstep_timeouts", run.lockstep_timeouts}};
@@ -66,10 +67,11 @@ std::string SummaryText(const Simulator& sim, const RunInfo& run) {
   std::snprintf(
       line, sizeof line,
       "commands: %lld received, %lld applied, %lld clamped (%lld joints), %lld non-finite, %lld "
-      "malformed, %lld stale, %lld lockstep timeouts\n",
+      "beyond the limits, %lld malformed, %lld stale, %lld lockstep timeouts\n",
       static_cast<long long>(run.commands_received), static_cast<long long>(c.applied),
       static_cast<long long>(c.clamped_commands), static_cast<long long>(c.clamped_joints),
-      static_cast<long long>(c.rejected_non_finite), static_cast<long long>(run.commands_malformed),
+      static_cast<long long>(c.rejected_non_finite),
+      static_cast<long long>(c.rejected_outside_limits), static_cast<long long>(run.commands_malformed),
       static_cast<long long>(run.commands_stale), static_cast<long long>(run.lockstep_timeouts));
   os << line;
   return os.str();

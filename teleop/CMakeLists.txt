@@ -8,7 +8,8 @@ target_link_libraries(hexapod_command_script PUBLIC hexapod_lcmtypes)
 # The pure core: gamepad/keyboard mapping, mapping file, virtual gamepad file, publish
 # schedule. No SDL, no LCM sockets, no clock.
 add_library(hexapod_teleop_core STATIC
-  mapping.cpp mapping_config.cpp keyboard.cpp virtual_gamepad_script.cpp publish_schedule.cpp)
+  mapping.cpp mapping_config.cpp keyboard.cpp virtual_gamepad_script.cpp publish_schedule.cpp
+  script_player.cpp)
 target_include_directories(hexapod_teleop_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_teleop_core PUBLIC hexapod_lcmtypes hexapod_command_script
   PRIVATE hexapod_robot)  # robot_model/toml_reader reads the mapping file
@@ -19,9 +20,13 @@ target_compile_definitions(hexapod_teleop_core PRIVATE
 add_library(hexapod_teleop_sdl STATIC sdl_gamepad.cpp)
 target_link_libraries(hexapod_teleop_sdl PUBLIC hexapod_teleop_core PRIVATE SDL2::SDL2)
 
+# The runners, one per input, and their clocks (shell code: clocks, terminal, LCM).
+add_library(hexapod_teleop_runners STATIC
+  gamepad_runner.cpp keyboard_runner.cpp script_runner.cpp teleop_clock.cpp teleop_publisher.cpp)
+target_link_libraries(hexapod_teleop_runners PUBLIC hexapod_teleop_sdl hexapod_teleop_core hexapod_bus)
+
 add_executable(hexapod-teleop main.cpp)
-target_link_libraries(hexapod-teleop PRIVATE hexapod_teleop_sdl hexapod_teleop_core hexapod_bus
-  hexapod_robot CLI11::CLI11)
+target_link_libraries(hexapod-teleop PRIVATE hexapod_teleop_runners hexapod_robot)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME command_script_test SOURCES test/command_script_test.cpp LIBS hexapod_command_script)
@@ -29,8 +34,9 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME keyboard_test SOURCES test/keyboard_test.cpp LIBS hexapod_teleop_core)
   hexapod_add_test(NAME virtual_gamepad_script_test SOURCES test/virtual_gamepad_script_test.cpp
     LIBS hexapod_teleop_core)
-  hexapod_add_test(NAME sim_clock_test SOURCES test/sim_clock_test.cpp LIBS hexapod_teleop_core)
   hexapod_add_test(NAME publish_schedule_test SOURCES test/publish_schedule_test.cpp
+    LIBS hexapod_teleop_core)
+  hexapod_add_test(NAME script_player_test SOURCES test/script_player_test.cpp
     LIBS hexapod_teleop_core)
   # The real binary over real udpm, in a private network namespace.
   hexapod_add_test(NAME teleop_process_test SOURCES test/teleop_process_test.cpp

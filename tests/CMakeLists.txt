@@ -1,5 +1,8 @@
 # System-level tests: messages, the bus, and (later) end-to-end runs of the real processes.
 # Tests of one part live beside it, in <part>/test/.
+add_subdirectory(support)
+add_subdirectory(fuzz)
+
 hexapod_add_test(NAME lcmtypes_test SOURCES lcmtypes_test.cpp LIBS hexapod_lcmtypes)
 
 # Decode bounds: every type against boundary values, and the same sweep against lcm-gen's
@@ -7,10 +10,12 @@ hexapod_add_test(NAME lcmtypes_test SOURCES lcmtypes_test.cpp LIBS hexapod_lcmty
 file(GLOB probe_lcm_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/*.lcm)
 hexapod_lcm_cpp(TARGET hexapod_test_lcmtypes PACKAGE hexapod_test FILES ${probe_lcm_files})
 hexapod_add_test(NAME decode_guard_test SOURCES decode_guard_test.cpp
-                 LIBS hexapod_lcmtypes hexapod_test_lcmtypes hexapod_bus)
+                 LIBS hexapod_test_support hexapod_test_lcmtypes hexapod_bus)
 if(NOT HEXAPOD_SANITIZE)  # its children cap their address space, which ASan cannot run in
   hexapod_add_test(NAME decode_guard_unguarded_test SOURCES decode_guard_test.cpp
                    LIBS hexapod_lcmtypes_raw hexapod_test_lcmtypes_raw)
+  target_sources(decode_guard_unguarded_test PRIVATE support/sample_messages.cpp)
+  target_include_directories(decode_guard_unguarded_test PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(decode_guard_unguarded_test PRIVATE HEXAPOD_UNGUARDED_DECODE)
 endif()
 hexapod_add_test(NAME udpm_loopback_test SOURCES udpm_loopback_test.cpp LIBS hexapod_bus NETNS)

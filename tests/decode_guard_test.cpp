@@ -25,125 +25,20 @@
 
 #include <gtest/gtest.h>
 
-#include "hexapod/gait_config_t.hpp"
-#include "hexapod/gait_status_t.hpp"
-#include "hexapod/gamepad_t.hpp"
-#include "hexapod/gps_t.hpp"
-#include "hexapod/imu_t.hpp"
-#include "hexapod/joint_cmd_t.hpp"
-#include "hexapod/joint_state_t.hpp"
-#include "hexapod/servo_status_t.hpp"
-#include "hexapod/sim_truth_t.hpp"
-#include "hexapod/teleop_cmd_t.hpp"
 #include "hexapod_test/probe_t.hpp"
+#include "tests/support/sample_messages.h"
 #ifndef HEXAPOD_UNGUARDED_DECODE
 #include "bus/decode.h"
 #endif
 
-// A named namespace, not an anonymous one: the unguarded build uses two of the samples.
-namespace hexapod::decode_guard_test {
+namespace hexapod::test {
 
-// Valid messages with every string non-empty and every variable array non-empty, so that each
-// length and count field is present in the encoding.
-template <class T>
-T Sample();
-
-template <>
-gamepad_t Sample() {
-  gamepad_t m{};
-  m.utime = 1;
-  m.seq = 2;
-  m.sender = "teleop-1";
-  m.device_name = "pad";
-  m.connected = true;
-  m.num_axes = 3;
-  m.axes = {0.1f, -0.5f, 1.0f};
-  m.num_buttons = 2;
-  m.buttons = {1, 0};
-  return m;
-}
-template <>
-teleop_cmd_t Sample() {
-  teleop_cmd_t m{};
-  m.seq = 3;
-  m.sender = "teleop-gamepad-1234";
-  m.walk_m[0] = 0.04;
-  m.gait_name = "pair";
-  m.stride_m = 0.04;
-  m.k_max = 10;
-  return m;
-}
-template <>
-joint_cmd_t Sample() {
-  joint_cmd_t m{};
-  m.tick = 7;
-  m.period_s = 0.02;
-  m.teleop_sender = "teleop-script";
-  for (int i = 0; i < 18; ++i) m.position[i] = 0.01 * i;
-  m.torque_enable = true;
-  return m;
-}
-template <>
-joint_state_t Sample() {
-  joint_state_t m{};
-  m.source = joint_state_t::SOURCE_SIM;
-  for (int i = 0; i < 18; ++i) m.valid[i] = 1;
-  return m;
-}
-template <>
-gait_status_t Sample() {
-  gait_status_t m{};
-  m.gait_name = "pair";
-  m.active_sender = "teleop-1";
-  m.reason = "walking";
-  m.num_rejects = 2;
-  m.reject_reason = {"teleop_malformed", "joint_state_non_finite"};
-  m.reject_count = {3, 4};
-  return m;
-}
-template <>
-gait_config_t Sample() {
-  gait_config_t m{};
-  m.description_path = "config/tigerbug.toml";
-  m.control_rate_hz = 50;
-  return m;
-}
-template <>
-imu_t Sample() {
-  imu_t m{};
-  m.orientation[0] = 1;
-  return m;
-}
-template <>
-gps_t Sample() {
-  return gps_t{};
-}
-template <>
-sim_truth_t Sample() {
-  sim_truth_t m{};
-  m.orientation[0] = 1;
-  return m;
-}
-template <>
-servo_status_t Sample() {
-  servo_status_t m{};
-  m.port = "/dev/ttyUSB0";
-  m.state = "tracking";
-  m.num_servos = 2;
-  m.id = {1, 2};
-  m.responding = {1, 1};
-  m.temperature = {30, 31};
-  m.voltage = {11.1, 11.2};
-  m.load = {0.1, -0.1};
-  m.hardware_error = {0, 0};
-  m.last_event = "started";
-  return m;
-}
+// The probe type's sample: every shape filled in.
 template <>
 hexapod_test::probe_t Sample() {
   hexapod_test::probe_t m{};
   m.label = "probe";
-  m.fixed_names[0] = "a";
+  m.fixed_names[0] = std::string(1, 'a');  // not = "a": GCC 12's false -Wrestrict (PR 105651)
   m.fixed_names[1] = "bc";
   m.n = 2;
   m.m = 3;
@@ -160,20 +55,20 @@ hexapod_test::probe_t Sample() {
     inner.num_values = 1;
     inner.values = {3};
   }
-  m.pair[0].name = "p";
+  m.pair[0].name = std::string(1, 'p');
   m.pair[1].num_values = 1;
   m.pair[1].values = {4};
   m.flags = {1, 0, 1};
   m.blob = {9, 8};
   return m;
 }
+}  // namespace hexapod::test
 
-template <class T>
-std::vector<uint8_t> Encode(const T& msg) {
-  std::vector<uint8_t> buf(msg.getEncodedSize());
-  EXPECT_EQ(msg.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
-  return buf;
-}
+namespace hexapod::decode_guard_test {
+namespace {
+
+using test::Encode;
+using test::Sample;
 
 constexpr int32_t kBoundaries[] = {INT32_MIN, -1, 0, INT32_MAX, 1 << 30};
 
@@ -355,4 +250,5 @@ TEST(DecodeGuardUnguardedTest, TheSweepFindsLcmGensUnguardedDecodersUnsafe) {
 
 #endif
 
+}  // namespace
 }  // namespace hexapod::decode_guard_test

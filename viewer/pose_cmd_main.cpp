@@ -4,7 +4,6 @@
 // paper's Figs. 5-7 when no gait controller runs. Never run it beside hexapod-gait (two
 // commanders on one channel).
 
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -14,6 +13,7 @@
 
 #include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
@@ -55,24 +55,19 @@ int main(int argc, char** argv) {
     // Start where the robot is, so the ramp is bumpless.
     std::array<double, 18> start = hexapod::viewer::MakePreview(kin, "home").q;
     bool heard = false;
-    struct Listener {
-      std::array<double, 18>* start;
-      bool* heard;
-      void On(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-        hexapod::joint_state_t m;
-        if (*heard || hexapod::bus::SafeDecode(rbuf, &m) != hexapod::bus::DecodeStatus::kOk) return;
-        for (int i = 0; i < 18; ++i) {
-          if (!m.valid[i] || !std::isfinite(m.position[i])) return;
-        }
-        for (int i = 0; i < 18; ++i) (*start)[i] = m.position[i];
-        *heard = true;
-      }
-    } listener{&start, &heard};
-    lcm::Subscription* sub =
-        lcm->subscribe(hexapod::channels::kJointState, &Listener::On, &listener);
-    const int64_t listen_until = hexapod::bus::MonotonicMicros() + 1'000'000;
-    while (!heard && hexapod::bus::MonotonicMicros() < listen_until) lcm->handleTimeout(50);
-    lcm->unsubscribe(sub);
+    {
+      hexapod::bus::Inbox<hexapod::joint_state_t> states(
+          *lcm, hexapod::channels::kJointState, [&](const hexapod::joint_state_t& m) {
+            if (heard) return;
+            for (int i = 0; i < 18; ++i) {
+              if (!m.valid[i] || !std::isfinite(m.position[i])) return;
+            }
+            for (int i = 0; i < 18; ++i) start[i] = m.position[i];
+            heard = true;
+          });
+      const int64_t listen_until = hexapod::bus::MonotonicMicros() + 1'000'000;
+      while (!heard && hexapod::bus::MonotonicMicros() < listen_until) lcm->handleTimeout(50);
+    }
     // Never faster than half the servos' no-load speed, whatever --ramp says.
     double largest_move = 0;
     for (int i = 0; i < 18; ++i)
@@ -83,6 +78,7 @@ int main(int argc, char** argv) {
 
     const int64_t period_us = static_cast<int64_t>(1e6 / rate_hz);
     const int64_t t0 = hexapod::bus::MonotonicMicros();
+    hexapod::bus::Pacer pacer(period_us);
     hexapod::joint_cmd_t cmd{};
     cmd.period_s = period_us * 1e-6;
     cmd.teleop_seq = -1;
@@ -96,9 +92,7 @@ int main(int argc, char** argv) {
       cmd.tick = tick;
       for (int i = 0; i < 18; ++i) cmd.position[i] = q[i];
       lcm->publish(hexapod::channels::kJointCmd, &cmd);
-      const int64_t next = t0 + (tick + 1) * period_us;
-      const int64_t wait = next - hexapod::bus::MonotonicMicros();
-      if (wait > 0) usleep(static_cast<useconds_t>(wait));
+      pacer.WaitAndHandle(*lcm);
     }
   } catch (const hexapod::ConfigError& e) {
     std::cerr << "hexapod-pose-cmd: " << e.what() << "\n";

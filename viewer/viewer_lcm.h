@@ -1,12 +1,13 @@
 #pragma once
 
-// The viewer's LCM shell: subscribes the channels it draws, decodes each message without
-// trusting it (bus::SafeDecode) and hands it to a ViewerState with its receive time.
+// The viewer's LCM shell: subscribes the channels it draws (bus::Inbox: each message decoded
+// without trusting it) and hands each message to a ViewerState with its receive time.
 
 #include <cstdint>
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
 
+#include "bus/inbox.h"
 #include "viewer/viewer_state.h"
 
 namespace hexapod::viewer {
@@ -15,7 +16,6 @@ class ViewerLcm {
  public:
   /// Subscribes on `lcm` (not owned); `clock` gives receive times, microseconds.
   ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()> clock);
-  ~ViewerLcm();
   ViewerLcm(const ViewerLcm&) = delete;
   ViewerLcm& operator=(const ViewerLcm&) = delete;
 
@@ -24,16 +24,16 @@ class ViewerLcm {
   int HandlePending(int timeout_ms, int max_messages = 2000);
 
  private:
-  void OnJointState(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void OnSimTruth(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void OnImu(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void OnJointCmd(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void OnGaitStatus(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  std::function<void(bus::DecodeStatus)> CountAs(Channel c);
 
   lcm::LCM* lcm_;
   ViewerState* state_;
   std::function<int64_t()> clock_;
-  std::vector<lcm::Subscription*> subs_;
+  bus::Inbox<joint_state_t> joint_states_;
+  bus::Inbox<sim_truth_t> truth_;
+  bus::Inbox<imu_t> imu_;
+  bus::Inbox<joint_cmd_t> joint_cmds_;
+  bus::Inbox<gait_status_t> gait_status_;
 };
 
 }  // namespace hexapod::viewer

@@ -42,14 +42,15 @@ std::vector<int> StartTicks() {
 
 class DriverTest : public ::testing::Test {
  protected:
-  explicit DriverTest(DriverConfig config = {}) : config_(config) {}
+  explicit DriverTest(DriverConfig config = {}, Calibration cal = Cal())
+      : config_(config), cal_(std::move(cal)) {}
 
   void SetUp() override {
     emu_ = std::make_unique<emu::EmulatedBus>(Cal().Ids(), emu::ServoModel{}, now_, StartTicks());
     bus_ = std::make_unique<emu::EmulatorBus>(emu_.get(), &now_, 1000000);
     BusTiming timing;
     timing.margin_us = 2000;
-    driver_ = std::make_unique<ServoDriver>(Robot(), Cal(), config_, *bus_, timing);
+    driver_ = std::make_unique<ServoDriver>(Robot(), cal_, config_, *bus_, timing);
   }
 
   // Advances to the next 10 ms cycle (100 Hz), optionally commanding `q` first.
@@ -85,6 +86,7 @@ class DriverTest : public ::testing::Test {
   }
 
   DriverConfig config_;
+  Calibration cal_;
   int64_t now_ = 0;
   int64_t next_ = 0;
   int64_t tick_ = 0;
@@ -221,10 +223,38 @@ TEST_F(DriverTest, BadCommandsNeverReachTheServos) {
   Step(&q);
   EXPECT_EQ(driver_->status().commands_rejected, 1);
   EXPECT_EQ(GoalTicks(5), before);
-  q[5] = 50.0;  // far beyond the ankle's limit: clamped, and approached at the speed limit
+  q[5] = 50.0;  // far beyond the ankle's limit: not the controller's command, refused whole
+  q[0] = 0.1;
+  Step(&q);
+  EXPECT_EQ(driver_->status().commands_rejected, 2);
+  EXPECT_EQ(driver_->status().commands_clamped, 0);
+  Run(1.0);
+  EXPECT_EQ(GoalTicks(5), before);
+  EXPECT_EQ(GoalTicks(0), Cal().joints[0].RadToTicks(home[0]));
+  // The first rejection is reported with its reason, then every 100th.
+  EXPECT_TRUE(HasEvent("leg2.ankle is not finite (1 rejected so far)"));
+}
+
+// A robot whose leg 2 ankle is calibrated short of the description's limit (1.2 rad).
+class DriverNarrowCalibrationTest : public DriverTest {
+ protected:
+  static Calibration Narrow() {
+    Calibration c = Cal();
+    c.joints[5].max_rad = 1.0;
+    return c;
+  }
+  DriverNarrowCalibrationTest() : DriverTest(DriverConfig{}, Narrow()) {}
+};
+
+TEST_F(DriverNarrowCalibrationTest, ACommandWithinTheDescriptionButBeyondTheCalibrationIsClamped) {
+  const auto home = Home();
+  Run(3.0, &home);
+  auto q = home;
+  q[5] = 1.15;  // within the description's 1.2, beyond this servo's calibrated 1.0
   Run(2.0, &q);
+  EXPECT_EQ(driver_->status().commands_rejected, 0);
   EXPECT_GE(driver_->status().commands_clamped, 1);
-  EXPECT_EQ(GoalTicks(5), Cal().joints[5].RadToTicks(Cal().joints[5].max_rad));
+  EXPECT_EQ(GoalTicks(5), cal_.joints[5].RadToTicks(1.0));
 }
 
 RC_GTEST_PROP(DriverProperty, GoalsStayInsideTheLimitsWhateverIsCommanded, ()) {

@@ -30,9 +30,9 @@ TEST(SimLcmTest, MessagesCarryTheObservation) {
   const Observation& o = sim.observation();
   ASSERT_TRUE(o.gps.has_value());
 
-  const auto js = RoundTrip(ToJointState(o, 7));
+  const auto js = RoundTrip(ToJointState(o));
   EXPECT_EQ(js.utime, 100000);
-  EXPECT_EQ(js.seq, 7);
+  EXPECT_EQ(js.seq, 0);  // numbered by the publisher
   EXPECT_EQ(js.source, hexapod::joint_state_t::SOURCE_SIM);
   EXPECT_EQ(js.tick, 5);
   EXPECT_EQ(js.cmd_tick, 41);
@@ -41,15 +41,15 @@ TEST(SimLcmTest, MessagesCarryTheObservation) {
     EXPECT_EQ(js.effort[i], o.joints.effort[i]);
     EXPECT_TRUE(js.valid[i]);
   }
-  const auto imu = RoundTrip(ToImu(o, 8));
+  const auto imu = RoundTrip(ToImu(o));
   EXPECT_EQ(imu.utime, 100000);
   EXPECT_EQ(imu.accel[2], o.imu.accel.z());
   EXPECT_EQ(imu.orientation[0], o.imu.orientation.w());
   EXPECT_EQ(imu.compass_heading, o.imu.compass_heading);
-  const auto gps = RoundTrip(ToGps(o, 9));
+  const auto gps = RoundTrip(ToGps(o));
   EXPECT_TRUE(gps.fix);
   EXPECT_EQ(gps.latitude, o.gps->latitude_deg);
-  const auto truth = RoundTrip(ToTruth(o, 10));
+  const auto truth = RoundTrip(ToTruth(o));
   EXPECT_EQ(truth.tick, 5);
   EXPECT_EQ(truth.position[2], o.truth.body.position.z());
   EXPECT_EQ(truth.orientation[3], o.truth.body.orientation.z());

@@ -266,6 +266,7 @@ TEST(SimLockstepTest, WalksWithTheRealGaitControllerInLockstep) {
   EXPECT_EQ(s["commands"]["lockstep_timeouts"], 0);
   EXPECT_EQ(s["commands"]["applied"], 600);
   EXPECT_EQ(s["commands"]["rejected_non_finite"], 0);
+  EXPECT_EQ(s["commands"]["rejected_outside_limits"], 0);
 }
 
 TEST(SimLockstepTest, BadFlagsAndConfigFailClearly) {

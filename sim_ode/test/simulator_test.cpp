@@ -91,28 +91,34 @@ TEST(SimulatorTest, StartsFromRestWithTheBodyOnTheGround) {
   EXPECT_GT(sim.statistics().non_foot_contact_steps, 0);  // resting on the body, not the feet
 }
 
-TEST(SimulatorTest, RejectsNonFiniteAndClampsOutOfRangeCommands) {
+TEST(SimulatorTest, RejectsNonFiniteAndOutOfRangeCommandsAsTheServoDriverDoes) {
   Simulator sim(Robot(), Config());
   const JointArray before = sim.goals();
   JointCommand cmd;
   cmd.tick = 5;
   cmd.position = UniformPose(Robot().home_rad);
   cmd.position[4] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(sim.ApplyCommand(cmd), CommandResult::kRejectedNonFinite);
+  EXPECT_EQ(sim.ApplyCommand(cmd), CommandResult::kRejected);
   cmd.position[4] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(sim.ApplyCommand(cmd), CommandResult::kRejectedNonFinite);
+  EXPECT_EQ(sim.ApplyCommand(cmd), CommandResult::kRejected);
   EXPECT_EQ(sim.goals(), before);
   EXPECT_EQ(sim.counters().rejected_non_finite, 2);
   EXPECT_EQ(sim.counters().applied, 0);
 
   cmd.position = UniformPose(Robot().home_rad);
-  cmd.position[0] = 5.0;    // far beyond the hip's max
-  cmd.position[17] = -9.0;  // far below the ankle's min
+  cmd.position[0] = 5.0;  // far beyond the hip's max: not the controller's command
+  EXPECT_EQ(sim.ApplyCommand(cmd), CommandResult::kRejected);
+  EXPECT_EQ(sim.goals(), before);
+  EXPECT_EQ(sim.counters().rejected_outside_limits, 1);
+
+  // On a limit, and past it by rounding only: applied, the goal stepped onto a tick inside.
+  cmd.position[0] = Robot().joint_max_rad[0] + 5e-10;
+  cmd.position[17] = Robot().joint_min_rad[2];
   EXPECT_EQ(sim.ApplyCommand(cmd), CommandResult::kAppliedClamped);
   EXPECT_LE(sim.goals()[0], Robot().joint_max_rad[0]);
   EXPECT_GT(sim.goals()[0], Robot().joint_max_rad[0] - Robot().servo.ResolutionRad());
   EXPECT_GE(sim.goals()[17], Robot().joint_min_rad[2]);
-  EXPECT_EQ(sim.counters().clamped_joints, 2);
+  EXPECT_EQ(sim.counters().clamped_joints, 1);
   EXPECT_EQ(sim.counters().clamped_commands, 1);
   EXPECT_EQ(sim.counters().applied, 1);
   sim.StepPeriod();

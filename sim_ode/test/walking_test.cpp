@@ -43,13 +43,15 @@ class Lockstep {
   /// if any), its answer to the simulator, one period simulated.
   void Step(const teleop_cmd_t* teleop) {
     const int64_t n = sim_.tick();
-    controller_.OnJointState(ToJointState(sim_.observation(), n));
+    joint_state_t state = ToJointState(sim_.observation());
+    state.seq = n;
+    controller_.OnJointState(state);
     if (teleop) controller_.OnTeleop(*teleop);
     const joint_cmd_t cmd = controller_.Tick(n, SimMicros(sim_.time_s()), n);
     status_ = controller_.Status();
     if (controller_.started()) {
       ASSERT_EQ(cmd.state_tick, n);
-      ASSERT_NE(sim_.ApplyCommand(FromLcm(cmd)), CommandResult::kRejectedNonFinite);
+      ASSERT_NE(sim_.ApplyCommand(FromLcm(cmd)), CommandResult::kRejected);
     }
     sim_.StepPeriod();
   }
@@ -253,14 +255,16 @@ TEST(WalkingTest, DemoMissionFromRest) {
   int64_t rejected = 0;
   while (sim.time_s() < script.end_s) {
     const int64_t n = sim.tick();
-    controller.OnJointState(ToJointState(sim.observation(), n));
+    joint_state_t state = ToJointState(sim.observation());
+    state.seq = n;
+    controller.OnJointState(state);
     teleop_cmd_t t = teleop::CommandAt(script, sim.time_s());
     t.seq = n + 1;
     t.sender = "script";
     t.utime = SimMicros(sim.time_s());
     controller.OnTeleop(t);
     const joint_cmd_t cmd = controller.Tick(n, t.utime, n);
-    if (controller.started() && sim.ApplyCommand(FromLcm(cmd)) == CommandResult::kRejectedNonFinite)
+    if (controller.started() && sim.ApplyCommand(FromLcm(cmd)) == CommandResult::kRejected)
       ++rejected;
     sim.StepPeriod();
     const Observation& o = sim.observation();

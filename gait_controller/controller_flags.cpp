@@ -1,0 +1,58 @@
+#include "gait_controller/controller_flags.h"
+
+#include "bus/flags.h"
+
+namespace hexapod::gait {
+
+void AddControllerFlags(CLI::App& app, ControllerFlags* f) {
+  app.add_option("--rate", f->rate_hz,
+                 "control rate in Hz (default: the description's gait.control_rate, 50)")
+      ->check(bus::FiniteRange(1.0, 1000.0));
+  app.add_option("--ik-mode", f->ik_mode,
+                 "closed (default: each tick corrects target - FK) or open (the paper's Eq. 2)")
+      ->check(CLI::IsMember({"closed", "open"}))
+      ->capture_default_str();
+  app.add_flag("--auto-stand,!--no-auto-stand", f->auto_stand,
+               "stand up as soon as started, without a teleop stand request");
+  app.add_option("--deadman", f->deadman_s,
+                 "seconds (converted to ticks) without a new teleop seq before walking stops and "
+                 "the lock frees")
+      ->check(bus::FiniteRange(0.001, 60.0))
+      ->capture_default_str();
+  app.add_option("--startup-window", f->startup_window_s,
+                 "seconds to wait for a measured joint state before starting from the rest pose")
+      ->check(bus::FiniteRange(0.0, 60.0))
+      ->capture_default_str();
+  app.add_option("--touchdown-timeout", f->touchdown_timeout_s,
+                 "seconds a swing may wait at its end for its feet, measured, to reach the "
+                 "ground they were sent to (0: never wait, the paper's fixed timing)")
+      ->check(bus::FiniteRange(0.0, 10.0))
+      ->capture_default_str();
+  app.add_option("--touchdown-tolerance", f->touchdown_tolerance_m,
+                 "metres a measured foot may still be above its commanded touch-down point")
+      ->check(bus::FiniteRange(1e-5, 0.05))
+      ->capture_default_str();
+  app.add_flag("--recentre,!--no-recentre", f->recentre,
+               "re-centre the stance while walking (default); --no-recentre: the paper's "
+               "Table II alone (the stance drifts when the walk vector or yaw rate changes)");
+}
+
+RobotDescription WithRate(RobotDescription robot, const ControllerFlags& flags) {
+  if (flags.rate_hz > 0) robot.gait.control_rate_hz = flags.rate_hz;
+  return robot;
+}
+
+void ApplyControllerFlags(const CLI::App& app, const ControllerFlags& f, bool only_given,
+                          ControllerConfig* cfg) {
+  auto apply = [&](const char* flag) { return !only_given || app.count(flag) > 0; };
+  if (apply("--ik-mode"))
+    cfg->core.ik_mode = f.ik_mode == "open" ? IkMode::kOpenLoop : IkMode::kClosedLoop;
+  if (apply("--auto-stand")) cfg->auto_stand = f.auto_stand;  // either name counts
+  if (apply("--deadman")) cfg->SetDeadman(f.deadman_s);
+  if (apply("--startup-window")) cfg->SetStartupWindow(f.startup_window_s);
+  if (apply("--touchdown-timeout")) cfg->SetTouchdownTimeout(f.touchdown_timeout_s);
+  if (apply("--touchdown-tolerance")) cfg->core.touchdown_tolerance_m = f.touchdown_tolerance_m;
+  if (apply("--recentre")) cfg->core.recentre = f.recentre;
+}
+
+}  // namespace hexapod::gait

@@ -1,0 +1,70 @@
+#include "launch/supervisor.h"
+
+#include <sys/wait.h>
+
+#include <cstring>
+
+namespace hexapod::launch {
+
+int Supervise(const Profile& profile, const std::string& lcm_url,
+              const std::function<int()>& stop_signal, const EmitLine& emit) {
+  auto Say = [&](const std::string& line) { emit("launch", line); };
+  std::vector<Running> procs;
+  for (const ProcessSpec& spec : profile.processes) {
+    Running r;
+    r.spec = spec;
+    r.argv = spec.command;
+    r.argv[0] = ResolveProgram(r.argv[0]);
+    if (spec.pass_lcm_url && !lcm_url.empty()) {
+      r.argv.push_back("--lcm-url");
+      r.argv.push_back(lcm_url);
+    }
+    procs.push_back(std::move(r));
+  }
+  Say("profile " + profile.name + ": " + profile.description);
+  for (auto& r : procs) Start(r, emit);
+
+  bool stop_all = false;
+  int exit_code = 0;
+  while (!stop_all) {
+    if (int sig = stop_signal()) {
+      Say(std::string("received ") + strsignal(sig) + ": stopping");
+      break;
+    }
+    PumpOutput(procs, 100, emit);
+    for (auto [i, status] : Reap(procs, emit)) {
+      Running& r = procs[i];
+      const bool failed = !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+      Say(r.spec.name + " " + Describe(status));
+      if (!failed && r.spec.exit_stops_all) {
+        Say(r.spec.name + " finished: stopping the launch");
+        r.done = true;
+        stop_all = true;
+        continue;
+      }
+      // A process that ran for a while before failing starts its back-off afresh.
+      if (failed) r.crashes = (Now() - r.started_at > 30.0) ? 1 : r.crashes + 1;
+      const double delay = RestartDelay(r.spec, failed, r.crashes);
+      if (delay < 0) {
+        r.done = true;
+        if (failed && r.spec.exit_stops_all) exit_code = 1;
+        continue;
+      }
+      Say("restarting " + r.spec.name + " in " + std::to_string(delay) + " s");
+      r.restart_at = Now() + delay;
+    }
+    for (auto& r : procs)
+      if (r.pid <= 0 && !r.done && r.restart_at >= 0 && Now() >= r.restart_at) Start(r, emit);
+    bool any = false;
+    for (auto& r : procs) any |= !r.done;
+    if (!any) {
+      Say("no process left");
+      break;
+    }
+  }
+  for (size_t i : StopOrder(profile)) StopOne(procs, i, emit);
+  Say("all stopped");
+  return exit_code;
+}
+
+}  // namespace hexapod::launch

@@ -1,0 +1,59 @@
+#pragma once
+
+// The three ways hexapod-teleop runs, one per input: a gamepad (SDL2, or a virtual one fed
+// from a file), the terminal keyboard, a command script. Shell code: each loops on a clock,
+// reads its input, maps it with the pure core (mapping.h, keyboard.h, script_player.h) and
+// publishes. main.cpp only parses flags and picks one.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "bus/publisher.h"
+#include "hexapod/gamepad_t.hpp"
+#include "hexapod/teleop_cmd_t.hpp"
+#include "teleop/command_script.h"
+#include "teleop/mapping.h"
+#include "teleop/teleop_clock.h"
+
+namespace hexapod::teleop {
+
+/// Stamps every message with the sender and a utime, and numbers it per channel.
+class TeleopPublisher {
+ public:
+  TeleopPublisher(lcm::LCM& lcm, std::string sender);
+  void Teleop(teleop_cmd_t cmd, int64_t utime);
+  void Gamepad(gamepad_t raw, int64_t utime);
+  int64_t errors() const { return teleop_.errors() + gamepad_.errors(); }
+
+ private:
+  std::string sender_;
+  bus::NumberedPublisher<teleop_cmd_t> teleop_;
+  bus::NumberedPublisher<gamepad_t> gamepad_;
+};
+
+struct RunContext {
+  lcm::LCM* lcm = nullptr;
+  TeleopPublisher* pub = nullptr;
+  MappingConfig mapping;
+  GaitLimits limits;
+  double period_s = 0.02;       // the fixed publish rate
+  double min_interval_s = 0.005;  // the cap on publishing on change
+  bool quiet = false;
+  std::function<bool()> stop;   // SIGINT, SIGTERM or SIGHUP seen
+  std::function<void(const std::string&)> log;
+};
+
+/// Interactive modes end by asking for nothing and giving up the driver lock.
+void PublishGoodbye(RunContext& ctx, teleop_cmd_t last);
+
+int RunGamepad(RunContext& ctx, const std::string& device, const std::string& controller_db,
+               const std::string& virtual_file);
+int RunKeyboard(RunContext& ctx);
+/// Plays `script` on `clock` (the wall clock, or the simulator's with --sim-clock) and
+/// returns at its end.
+int RunScript(RunContext& ctx, const CommandScript& script, TeleopClock& clock);
+
+}  // namespace hexapod::teleop
