@@ -20,6 +20,7 @@
 #include "bus/sim_clock.h"
 #include "gait_controller/controller.h"
 #include "gait_controller/controller_flags.h"
+#include "gait_controller/controller_lcm.h"
 
 namespace {
 
@@ -27,7 +28,7 @@ using namespace hexapod;
 
 class Shell {
  public:
-  Shell(lcm::LCM& lcm, gait::Controller& controller, gait_config_t config, bool lockstep)
+  Shell(lcm::LCM& lcm, gait::ControllerLcm& controller, gait_config_t config, bool lockstep)
       : lcm_(lcm), controller_(controller), config_(std::move(config)), lockstep_(lockstep) {
     config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
   }
@@ -71,7 +72,7 @@ class Shell {
 
  private:
   lcm::LCM& lcm_;
-  gait::Controller& controller_;
+  gait::ControllerLcm& controller_;
   gait_config_t config_;  // utime and tick set at each publication
   bool lockstep_;
   int64_t config_every_;  // ticks: once a second
@@ -100,12 +101,12 @@ int main(int argc, char** argv) {
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::unique_ptr<lcm::LCM> lcm;
-  std::unique_ptr<gait::Controller> controller;
+  std::unique_ptr<gait::ControllerLcm> controller;
   try {
     const RobotDescription robot = gait::WithRate(LoadRobotDescription(config), flags);
     gait::ControllerConfig cfg = gait::ControllerConfig::FromDescription(robot);
     gait::ApplyControllerFlags(app, flags, /*only_given=*/false, &cfg);
-    controller = std::make_unique<gait::Controller>(robot, cfg);
+    controller = std::make_unique<gait::ControllerLcm>(robot, cfg);
     lcm.reset(bus::OpenLcm(lcm_url));
   } catch (const std::exception& e) {
     std::cerr << "hexapod-gait: " << e.what() << "\n";

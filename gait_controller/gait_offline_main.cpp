@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     for (const std::string& w : hexapod::teleop::ScriptWarnings(
              script, script_path, robot.gait.stride_m, !flags.auto_stand && !start_standing))
       std::cerr << "hexapod-gait-offline: warning: " << w << "\n";
-    hexapod::gait::Controller controller(robot, cfg);
+    hexapod::gait::ControllerLcm controller(robot, cfg);
 
     std::ofstream file;
     std::ostream* out = &std::cout;

@@ -5,10 +5,10 @@
 namespace hexapod::gait {
 
 int64_t RunScript(
-    const teleop::CommandScript& script, Controller& controller, const ScriptRunOptions& options,
+    const teleop::CommandScript& script, ControllerLcm& controller, const ScriptRunOptions& options,
     const std::function<void(int64_t, const joint_cmd_t&, const gait_status_t&)>& on_tick) {
   const double rate = controller.config().core.control_rate_hz;
-  const RobotDescription& robot = controller.core().kinematics().robot();
+  const RobotDescription& robot = controller.controller().core().kinematics().robot();
   // The start pose, as a simulator would report it.
   joint_state_t start{};
   start.source = joint_state_t::SOURCE_SIM;

@@ -6,7 +6,7 @@
 
 #include <functional>
 
-#include "gait_controller/controller.h"
+#include "gait_controller/controller_lcm.h"
 #include "teleop/command_script.h"
 
 namespace hexapod::gait {
@@ -18,7 +18,7 @@ struct ScriptRunOptions {
 /// Calls `on_tick(tick, command, status)` after every tick, from tick 0 to the script's end.
 /// Returns the number of ticks run.
 int64_t RunScript(
-    const teleop::CommandScript& script, Controller& controller, const ScriptRunOptions& options,
+    const teleop::CommandScript& script, ControllerLcm& controller, const ScriptRunOptions& options,
     const std::function<void(int64_t, const joint_cmd_t&, const gait_status_t&)>& on_tick);
 
 }  // namespace hexapod::gait

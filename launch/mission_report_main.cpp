@@ -4,11 +4,12 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <lcm/lcm-cpp.hpp>
+#include <memory>
 
 #include "bus/flags.h"
 #include "bus/channels.h"
-#include "bus/lcm_shell.h"
+#include "bus/decode.h"
+#include "logger/log_reader.h"
 #include "launch/mission_report.h"
 
 int main(int argc, char** argv) {
@@ -19,26 +20,33 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "Also write the figures to this file as JSON");
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) {
-    std::cerr << "hexapod-mission-report: cannot read " << log_path << "\n";
+  std::unique_ptr<hexapod::logger::LogReader> log;
+  try {
+    log = std::make_unique<hexapod::logger::LogReader>(log_path);
+  } catch (const std::exception& e) {
+    std::cerr << "hexapod-mission-report: " << e.what() << "\n";
     return 1;
   }
   hexapod::launch::MissionReporter reporter;
   int64_t malformed = 0;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    lcm::ReceiveBuffer rb{e->data, static_cast<uint32_t>(e->datalen), e->timestamp};
-    using hexapod::bus::DecodeStatus;
-    using hexapod::bus::SafeDecode;
+  // Decodes one event as T and hands it to the reporter, or counts it.
+  auto feed = [&](const hexapod::logger::Event& e, auto* msg, auto&& to_reporter) {
+    if (hexapod::bus::DecodeMessage(e.data, e.size, msg) == hexapod::bus::DecodeStatus::kOk) {
+      to_reporter(*msg);
+    } else {
+      ++malformed;
+    }
+  };
+  while (const hexapod::logger::Event* e = log->Next()) {
     if (e->channel == hexapod::channels::kSimTruth) {
       hexapod::sim_truth_t m;
-      if (SafeDecode(&rb, &m) == DecodeStatus::kOk) reporter.OnTruth(m); else ++malformed;
+      feed(*e, &m, [&](const auto& x) { reporter.OnTruth(x); });
     } else if (e->channel == hexapod::channels::kGaitStatus) {
       hexapod::gait_status_t m;
-      if (SafeDecode(&rb, &m) == DecodeStatus::kOk) reporter.OnStatus(m); else ++malformed;
+      feed(*e, &m, [&](const auto& x) { reporter.OnStatus(x); });
     } else if (e->channel == hexapod::channels::kJointCmd) {
       hexapod::joint_cmd_t m;
-      if (SafeDecode(&rb, &m) == DecodeStatus::kOk) reporter.OnJointCmd(m); else ++malformed;
+      feed(*e, &m, [&](const auto& x) { reporter.OnJointCmd(x); });
     }
   }
   const auto report = reporter.Report();

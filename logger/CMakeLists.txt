@@ -1,33 +1,38 @@
 # logger: hexapod-log (record, summary, export, plot, replay). See README.md.
 
-# The pure part: log reading, message fields, export, summary, plot data, replay logic.
+# The pure part: message fields, export, summary, plot data, replay (events in, figures out).
 add_library(hexapod_log_core STATIC
-  log_reader.cpp
   message_fields.cpp
   export.cpp
   summary.cpp
-  recorder.cpp
   plot.cpp
+  replay_input.cpp
+  replay_feed.cpp
+  replay_compare.cpp
   replay.cpp)
 target_include_directories(hexapod_log_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_log_core PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_gait_core
-  hexapod_robot PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hexapod_log_core PUBLIC hexapod_lcmtypes hexapod_controller_lcm hexapod_robot
+  PRIVATE nlohmann_json::nlohmann_json)
+
+# The shell: log files in and out, gnuplot, the recorder's file handling.
+add_library(hexapod_log_files STATIC log_reader.cpp log_files.cpp gnuplot.cpp recorder.cpp)
+target_link_libraries(hexapod_log_files PUBLIC hexapod_log_core PkgConfig::LCM)
 
 add_executable(hexapod-log main.cpp recorder_shell.cpp)
-target_link_libraries(hexapod-log PRIVATE hexapod_log_core hexapod_bus hexapod_controller_flags)
+target_link_libraries(hexapod-log PRIVATE hexapod_log_files hexapod_bus hexapod_controller_flags)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME message_fields_test SOURCES test/message_fields_test.cpp
-    LIBS hexapod_log_core)
-  hexapod_add_test(NAME log_reader_test SOURCES test/log_reader_test.cpp LIBS hexapod_log_core)
+    LIBS hexapod_log_files)
+  hexapod_add_test(NAME log_reader_test SOURCES test/log_reader_test.cpp LIBS hexapod_log_files)
   hexapod_add_test(NAME export_test SOURCES test/export_test.cpp
-    LIBS hexapod_log_core nlohmann_json::nlohmann_json)
-  hexapod_add_test(NAME summary_test SOURCES test/summary_test.cpp LIBS hexapod_log_core)
-  hexapod_add_test(NAME recorder_test SOURCES test/recorder_test.cpp LIBS hexapod_log_core)
-  hexapod_add_test(NAME replay_test SOURCES test/replay_test.cpp LIBS hexapod_log_core)
-  hexapod_add_test(NAME plot_test SOURCES test/plot_test.cpp LIBS hexapod_log_core)
+    LIBS hexapod_log_files nlohmann_json::nlohmann_json)
+  hexapod_add_test(NAME summary_test SOURCES test/summary_test.cpp LIBS hexapod_log_files)
+  hexapod_add_test(NAME recorder_test SOURCES test/recorder_test.cpp LIBS hexapod_log_files)
+  hexapod_add_test(NAME replay_test SOURCES test/replay_test.cpp LIBS hexapod_log_files)
+  hexapod_add_test(NAME plot_test SOURCES test/plot_test.cpp LIBS hexapod_log_files)
   # The golden logs of tests/data/ (recorded from hexapod-gait by logger/record_golden.sh).
-  hexapod_add_test(NAME golden_log_test SOURCES test/golden_log_test.cpp LIBS hexapod_log_core)
+  hexapod_add_test(NAME golden_log_test SOURCES test/golden_log_test.cpp LIBS hexapod_log_files)
   add_test(NAME replay_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/replay_cli_test.sh)
   set_tests_properties(replay_cli_test PROPERTIES TIMEOUT 120 LABELS script
     ENVIRONMENT "HEXAPOD_BIN=${PROJECT_BINARY_DIR}/bin;HEXAPOD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -44,6 +49,7 @@ endif()
 
 if(HEXAPOD_BUILD_BENCHMARKS AND HEXAPOD_BUILD_TESTS)
   add_executable(replay_benchmark bench/replay_benchmark.cpp)
-  target_link_libraries(replay_benchmark PRIVATE hexapod_log_core benchmark::benchmark GTest::gtest)
-  target_compile_definitions(replay_benchmark PRIVATE HEXAPOD_DEFAULT_CONFIG="${HEXAPOD_DEFAULT_CONFIG}")
+  target_link_libraries(replay_benchmark PRIVATE hexapod_log_files benchmark::benchmark GTest::gtest)
+  target_compile_definitions(replay_benchmark PRIVATE HEXAPOD_DEFAULT_CONFIG="${HEXAPOD_DEFAULT_CONFIG}"
+    HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -3,12 +3,10 @@
 #include <charconv>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <ostream>
 #include <set>
 #include <stdexcept>
 #include <vector>
 
-#include "logger/log_reader.h"
 #include "logger/message_fields.h"
 
 namespace hexapod::logger {
@@ -66,11 +64,7 @@ class JsonVisitor {
   nlohmann::ordered_json* object_;
 };
 
-// One field's CSV shape: a scalar (length -1) or an array of `length` columns.
-struct Column {
-  std::string name;
-  int64_t length = -1;
-};
+using internal::Column;
 
 template <class T>
 int64_t Length(const T& value) {
@@ -156,102 +150,99 @@ std::string ChannelList(const std::map<std::string, int64_t>& counts) {
 
 }  // namespace
 
-ExportStats ExportChannel(const std::string& path, const std::string& channel, ExportFormat format,
-                          std::ostream& out, std::ostream& diagnostics) {
-  ExportStats stats;
-  std::map<std::string, int64_t> channel_counts;
-  std::vector<Column> columns;
+ChannelExporter::ChannelExporter(std::string channel, ExportFormat format)
+    : channel_(std::move(channel)), format_(format) {}
 
-  // Pass 1 (also the only pass for JSON lines): classify the events of the channel.
-  {
-    LogReader reader(path);
-    while (const Event* ev = reader.Next()) {
-      ++channel_counts[ev->channel];
-      if (ev->channel != channel) continue;
-      const std::string type = DetectType(ev->channel, ev->data, ev->size);
-      if (type.empty()) {
-        if (TypeForChannel(channel).empty()) {
-          ++stats.unknown;
-        } else {
-          ++stats.malformed;
-        }
-        continue;
-      }
-      if (stats.type_name.empty()) stats.type_name = type;
-      if (format == ExportFormat::kCsv && type != stats.type_name) {
-        ++stats.other_type;
-        continue;
-      }
-      const DecodeResult result = DecodeAs(type, ev->data, ev->size, [&](const auto& msg) {
-        if (format == ExportFormat::kJsonl) {
-          nlohmann::ordered_json object;
-          object["channel"] = ev->channel;
-          object["log_utime"] = ev->log_utime;
-          JsonVisitor visitor(&object);
-          VisitFields(msg, visitor);
-          // Strings from the bus may hold any bytes: invalid UTF-8 becomes U+FFFD.
-          out << object.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-        } else {
-          ShapeVisitor visitor(&columns);
-          VisitFields(msg, visitor);
-        }
-        ++stats.exported;
-      });
-      if (result != DecodeResult::kOk) ++stats.malformed;
-    }
-    diagnostics << FormatIssues(reader);
-  }
-
-  if (stats.type_name.empty()) {
-    std::string why;
-    if (channel_counts.count(channel) == 0) {
-      why = "channel '" + channel + "' is not in the log";
+std::string ChannelExporter::Scan(const Event& ev) {
+  ++channel_counts_[ev.channel];
+  if (ev.channel != channel_) return "";
+  const std::string type = DetectType(ev.channel, ev.data, ev.size);
+  if (type.empty()) {
+    if (TypeForChannel(channel_).empty()) {
+      ++stats_.unknown;
     } else {
-      why = "channel '" + channel + "' holds no message of a known type (" +
-            std::to_string(stats.unknown) + " events of unknown type, " +
-            std::to_string(stats.malformed) + " malformed)";
+      ++stats_.malformed;
     }
-    throw std::runtime_error(path + ": " + why + "; the log holds: " + ChannelList(channel_counts));
+    return "";
   }
+  if (stats_.type_name.empty()) stats_.type_name = type;
+  if (format_ == ExportFormat::kCsv && type != stats_.type_name) {
+    ++stats_.other_type;
+    return "";
+  }
+  std::string line;
+  const DecodeResult result = DecodeAs(type, ev.data, ev.size, [&](const auto& msg) {
+    if (format_ == ExportFormat::kJsonl) {
+      nlohmann::ordered_json object;
+      object["channel"] = ev.channel;
+      object["log_utime"] = ev.log_utime;
+      JsonVisitor visitor(&object);
+      VisitFields(msg, visitor);
+      // Strings from the bus may hold any bytes: invalid UTF-8 becomes U+FFFD.
+      line = object.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    } else {
+      ShapeVisitor visitor(&columns_);
+      VisitFields(msg, visitor);
+    }
+    ++stats_.exported;
+  });
+  if (result != DecodeResult::kOk) ++stats_.malformed;
+  return line;
+}
 
-  if (format == ExportFormat::kCsv) {
-    std::string header = "channel,log_utime";
-    for (const Column& column : columns) {
-      if (column.length < 0) {
-        header += "," + column.name;
-      } else {
-        for (int64_t i = 0; i < column.length; ++i) {
-          header += "," + column.name + "_" + std::to_string(i);
-        }
+std::string ChannelExporter::Header() const {
+  if (stats_.type_name.empty()) {
+    std::string why;
+    if (channel_counts_.count(channel_) == 0) {
+      why = "channel '" + channel_ + "' is not in the log";
+    } else {
+      why = "channel '" + channel_ + "' holds no message of a known type (" +
+            std::to_string(stats_.unknown) + " events of unknown type, " +
+            std::to_string(stats_.malformed) + " malformed)";
+    }
+    throw std::runtime_error(why + "; the log holds: " + ChannelList(channel_counts_));
+  }
+  if (format_ != ExportFormat::kCsv) return "";
+  std::string header = "channel,log_utime";
+  for (const Column& column : columns_) {
+    if (column.length < 0) {
+      header += "," + column.name;
+    } else {
+      for (int64_t i = 0; i < column.length; ++i) {
+        header += "," + column.name + "_" + std::to_string(i);
       }
     }
-    out << header << "\n";
-    LogReader reader(path);
-    while (const Event* ev = reader.Next()) {
-      if (ev->channel != channel) continue;
-      if (DetectType(ev->channel, ev->data, ev->size) != stats.type_name) continue;
-      DecodeAs(stats.type_name, ev->data, ev->size, [&](const auto& msg) {
-        std::string row = CsvCell(ev->channel) + "," + std::to_string(ev->log_utime);
-        RowVisitor visitor(columns, &row);
-        VisitFields(msg, visitor);
-        out << row << "\n";
-      });
-    }
   }
+  return header + "\n";
+}
 
-  if (stats.malformed > 0) {
-    diagnostics << path << ": " << channel << ": " << stats.malformed
-                << " malformed events skipped\n";
+std::optional<std::string> ChannelExporter::Row(const Event& ev) const {
+  if (ev.channel != channel_) return std::nullopt;
+  if (DetectType(ev.channel, ev.data, ev.size) != stats_.type_name) return std::nullopt;
+  std::optional<std::string> row;
+  DecodeAs(stats_.type_name, ev.data, ev.size, [&](const auto& msg) {
+    row = CsvCell(ev.channel) + "," + std::to_string(ev.log_utime);
+    RowVisitor visitor(columns_, &*row);
+    VisitFields(msg, visitor);
+    *row += "\n";
+  });
+  return row;
+}
+
+std::vector<std::string> ChannelExporter::Skipped() const {
+  std::vector<std::string> lines;
+  if (stats_.malformed > 0) {
+    lines.push_back(channel_ + ": " + std::to_string(stats_.malformed) + " malformed events skipped");
   }
-  if (stats.unknown > 0) {
-    diagnostics << path << ": " << channel << ": " << stats.unknown
-                << " events of unknown type skipped\n";
+  if (stats_.unknown > 0) {
+    lines.push_back(channel_ + ": " + std::to_string(stats_.unknown) +
+                    " events of unknown type skipped");
   }
-  if (stats.other_type > 0) {
-    diagnostics << path << ": " << channel << ": " << stats.other_type << " events not of type "
-                << stats.type_name << " skipped (CSV holds one type)\n";
+  if (stats_.other_type > 0) {
+    lines.push_back(channel_ + ": " + std::to_string(stats_.other_type) + " events not of type " +
+                    stats_.type_name + " skipped (CSV holds one type)");
   }
-  return stats;
+  return lines;
 }
 
 }  // namespace hexapod::logger

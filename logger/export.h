@@ -3,8 +3,12 @@
 // `hexapod-log export`: the events of one channel of a log, decoded, as JSON lines or CSV.
 
 #include <cstdint>
-#include <iosfwd>
+#include <map>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "logger/log_event.h"
 
 namespace hexapod::logger {
 
@@ -18,7 +22,16 @@ struct ExportStats {
   std::string type_name;   // type of the exported events ("" when none)
 };
 
-/// Writes every event on `channel` (exact name) of the log at `path` to `out`:
+namespace internal {
+// One field's CSV shape: a scalar (length -1) or an array of `length` columns.
+struct Column {
+  std::string name;
+  int64_t length = -1;
+};
+}  // namespace internal
+
+/// The events of one channel (exact name) as text. Pure: events in, lines out; the shell
+/// (log_files.h) reads the log, once for JSON lines, twice for CSV.
 /// - kJsonl: one JSON object per event: "channel", "log_utime" (µs, the event's timestamp
 ///   in the log), then every message field by its own name (arrays as JSON arrays, LCM
 ///   booleans as true/false);
@@ -26,10 +39,27 @@ struct ExportStats {
 ///   arrays flattened with indices (position_0 .. position_17); variable-length arrays get
 ///   as many columns as their longest instance, shorter ones leave cells empty.
 /// Numbers are written with the shortest text that reads back to the same value.
-/// Skipped events and damaged regions of the file are reported on `diagnostics`.
-/// Throws std::runtime_error when the log cannot be opened or the channel has no event of a
-/// known type (the message names the channels the log does hold).
-ExportStats ExportChannel(const std::string& path, const std::string& channel, ExportFormat format,
-                          std::ostream& out, std::ostream& diagnostics);
+class ChannelExporter {
+ public:
+  ChannelExporter(std::string channel, ExportFormat format);
+  /// First pass over every event of the log: counts and classifies, learns the CSV columns.
+  /// Returns the event's JSON line (kJsonl), else "".
+  std::string Scan(const Event& ev);
+  /// After the first pass: the CSV header ("" for kJsonl). Throws std::runtime_error when the
+  /// channel has no event of a known type (the message names the channels the log holds).
+  std::string Header() const;
+  /// Second pass (kCsv): the event's row, or nothing when it is skipped.
+  std::optional<std::string> Row(const Event& ev) const;
+  /// One line per kind of skipped event.
+  std::vector<std::string> Skipped() const;
+  const ExportStats& stats() const { return stats_; }
+
+ private:
+  std::string channel_;
+  ExportFormat format_;
+  ExportStats stats_;
+  std::map<std::string, int64_t> channel_counts_;
+  std::vector<internal::Column> columns_;
+};
 
 }  // namespace hexapod::logger

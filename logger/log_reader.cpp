@@ -1,8 +1,12 @@
 #include "logger/log_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
-#include <cstdio>
+#include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 namespace hexapod::logger {
@@ -20,40 +24,49 @@ uint64_t BigEndian(const uint8_t* p, int bytes) {
 
 }  // namespace
 
-bool IsLcmSelfTest(const std::string& channel) { return channel == "LCM_SELF_TEST"; }
 
 LogReader::LogReader(const std::string& path, int64_t start_offset)
     : path_(path), pos_(start_offset), resume_(start_offset) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open log '" + path + "'");
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw std::runtime_error("cannot open log '" + path + "'");
-  if (!S_ISREG(st.st_mode)) throw std::runtime_error("log '" + path + "' is not a regular file");
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw std::runtime_error("log '" + path + "' is not a regular file");
+  }
   size_ = st.st_size;
-  file_ = std::make_unique<lcm::LogFile>(path, "r");
-  if (!file_->good()) throw std::runtime_error("cannot open log '" + path + "'");
+  if (size_ > 0) {
+    void* m = ::mmap(nullptr, static_cast<size_t>(size_), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (m == MAP_FAILED) {
+      ::close(fd);
+      throw std::runtime_error("cannot read log '" + path + "'");
+    }
+    map_ = static_cast<const uint8_t*>(m);
+    ::madvise(m, static_cast<size_t>(size_), MADV_SEQUENTIAL);
+  }
+  ::close(fd);  // the mapping stays
 }
 
-LogReader::~LogReader() = default;
+LogReader::~LogReader() {
+  if (map_ != nullptr) ::munmap(const_cast<uint8_t*>(map_), static_cast<size_t>(size_));
+}
 
 int64_t LogReader::FindSync(int64_t from) {
-  FILE* f = file_->getFilePtr();
-  if (from + 4 > size_ || fseeko(f, from, SEEK_SET) != 0) return -1;
-  uint32_t window = 0;
-  int64_t at = from;
-  for (int c; (c = std::fgetc(f)) != EOF; ++at) {
-    window = (window << 8) | static_cast<uint32_t>(c);
-    if (at - from >= 3 && window == kSyncWord) return at - 3;
+  for (int64_t at = std::max<int64_t>(from, 0); at + 4 <= size_; ++at) {
+    const void* hit = std::memchr(map_ + at, 0xED, static_cast<size_t>(size_ - 3 - at));
+    if (hit == nullptr) return -1;
+    at = static_cast<const uint8_t*>(hit) - map_;
+    if (BigEndian(map_ + at, 4) == kSyncWord) return at;
   }
   return -1;
 }
 
 std::string LogReader::CheckHeader(int64_t at, int64_t* event_bytes) {
-  FILE* f = file_->getFilePtr();
-  uint8_t header[kHeaderBytes];
-  if (at + kHeaderBytes > size_ || fseeko(f, at, SEEK_SET) != 0 ||
-      std::fread(header, 1, kHeaderBytes, f) != static_cast<size_t>(kHeaderBytes)) {
+  if (at + kHeaderBytes > size_) {
     return "event header cut off after " + std::to_string(size_ - at) + " of " +
            std::to_string(kHeaderBytes) + " bytes";
   }
+  const uint8_t* header = map_ + at;
   const auto channel_len = static_cast<int32_t>(BigEndian(header + 20, 4));
   const auto data_len = static_cast<int32_t>(BigEndian(header + 24, 4));
   if (channel_len <= 0 || channel_len > kMaxChannelBytes) {
@@ -65,23 +78,15 @@ std::string LogReader::CheckHeader(int64_t at, int64_t* event_bytes) {
     return "event cut off: header says " + std::to_string(total) + " bytes, " +
            std::to_string(size_ - at) + " left in the file";
   }
-  std::string channel(static_cast<size_t>(channel_len), '\0');
-  if (std::fread(channel.data(), 1, channel.size(), f) != channel.size()) {
-    return "channel name unreadable";
-  }
-  for (char c : channel) {
+  for (int32_t i = 0; i < channel_len; ++i) {
+    const uint8_t c = header[kHeaderBytes + i];
     if (c < 0x21 || c > 0x7e) return "channel name is not printable ASCII";
   }
-  // LCM's reader also insists on a sync word (or the end of the file) right after the event:
-  // that is what catches a damaged length that still fits in the file. Checked here too, so
-  // that the message says why.
-  if (at + total + 4 <= size_) {
-    uint8_t next[4];
-    if (fseeko(f, at + total, SEEK_SET) != 0 || std::fread(next, 1, 4, f) != 4 ||
-        BigEndian(next, 4) != kSyncWord) {
-      return "event of " + std::to_string(total) +
-             " bytes not followed by a sync word (its length is damaged, or garbage follows it)";
-    }
+  // As LCM's reader does, insist on a sync word (or the end of the file) right after the
+  // event: that is what catches a damaged length that still fits in the file.
+  if (at + total + 4 <= size_ && BigEndian(map_ + at + total, 4) != kSyncWord) {
+    return "event of " + std::to_string(total) +
+           " bytes not followed by a sync word (its length is damaged, or garbage follows it)";
   }
   *event_bytes = total;
   return "";
@@ -121,23 +126,18 @@ const Event* LogReader::Next() {
       pos_ = at + 1;
       continue;
     }
-    // The header fits the file: let LCM read the event from the sync word on.
-    if (fseeko(file_->getFilePtr(), at, SEEK_SET) != 0) break;
-    const lcm::LogEvent* ev = file_->readNextEvent();
-    if (ev == nullptr) {
-      if (first_reason.empty()) first_reason = "LCM's reader rejected the event";
-      pos_ = at + 1;
-      continue;
-    }
     if (at > region_start) AddIssue(region_start, at, first_reason);
+    const uint8_t* header = map_ + at;
+    const auto channel_len = static_cast<int32_t>(BigEndian(header + 20, 4));
     pos_ = at + bytes;
     resume_ = pos_;
     event_.offset = at;
-    event_.eventnum = ev->eventnum;
-    event_.log_utime = ev->timestamp;
-    event_.channel = ev->channel;
-    event_.data = static_cast<const uint8_t*>(ev->data);
-    event_.size = ev->datalen;
+    event_.eventnum = static_cast<int64_t>(BigEndian(header + 4, 8));
+    event_.log_utime = static_cast<int64_t>(BigEndian(header + 12, 8));
+    event_.channel.assign(reinterpret_cast<const char*>(header + kHeaderBytes),
+                          static_cast<size_t>(channel_len));
+    event_.data = header + kHeaderBytes + channel_len;
+    event_.size = static_cast<int32_t>(bytes - kHeaderBytes - channel_len);
     return &event_;
   }
   if (region_start < size_) AddIssue(region_start, size_, first_reason);

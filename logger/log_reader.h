@@ -1,36 +1,22 @@
 #pragma once
 
-// Reads LCM log files (the format lcm-logger writes) with lcm::LogFile, without trusting
-// them. LCM's reader finds each event by its sync word, but it believes the lengths in the
-// event header: a damaged header can make it stop early, swallow the events after it, or
-// (with a huge data length) fail an allocation. LogReader checks every header against the
-// file before LCM reads the event, skips what does not fit, resynchronises on the next sync
-// word, and records each skipped region with a message that says what was wrong.
+// Reads LCM log files (the format lcm-logger writes) without trusting them. LCM's own reader
+// (lcm::LogFile) finds each event by its sync word but believes the lengths in the event
+// header: a damaged header can make it stop early, swallow the events after it, or (with a
+// huge data length) fail an allocation. LogReader maps the file into memory, checks every
+// header against the file, skips what does not fit, resynchronises on the next sync word,
+// and records each skipped region with a message that says what was wrong. Reading from the
+// mapping, not through LCM's reader, also spares the four seeks per event that made reading
+// most of a replay's time.
 
 #include <cstdint>
-#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "logger/log_event.h"
+
 namespace hexapod::logger {
-
-/// One event of a log. `data` stays valid until the next call to LogReader::Next().
-struct Event {
-  int64_t offset = 0;     // byte offset of the event's sync word in the file
-  int64_t eventnum = 0;   // event number written by the logger
-  int64_t log_utime = 0;  // microseconds: the event's timestamp in the log (receive time)
-  std::string channel;
-  const uint8_t* data = nullptr;
-  int32_t size = 0;
-};
-
-/// A region of the file that is not a readable event.
-struct ReadIssue {
-  int64_t offset = 0;  // bytes from the start of the file
-  int64_t length = 0;  // bytes skipped
-  std::string what;    // human-readable: what was found there
-};
 
 class LogReader {
  public:
@@ -62,16 +48,13 @@ class LogReader {
   void AddIssue(int64_t from, int64_t to, const std::string& first_reason);
 
   std::string path_;
-  std::unique_ptr<lcm::LogFile> file_;
+  const uint8_t* map_ = nullptr;  // the file, read-only (nullptr when empty)
   int64_t size_ = 0;
   int64_t pos_ = 0;  // where the next search starts
   int64_t resume_ = 0;
   Event event_;
   std::vector<ReadIssue> issues_;
 };
-
-/// LCM's own channel for its self test (lcm-logger records it when it logs everything).
-bool IsLcmSelfTest(const std::string& channel);
 
 /// Human-readable list of the issues, one per line ("" when none), prefixed by the path.
 std::string FormatIssues(const LogReader& reader);

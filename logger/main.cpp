@@ -12,6 +12,8 @@
 #include "bus/channels.h"
 #include "gait_controller/controller_flags.h"
 #include "logger/export.h"
+#include "logger/gnuplot.h"
+#include "logger/log_files.h"
 #include "logger/plot.h"
 #include "logger/recorder.h"
 #include "logger/replay.h"
@@ -37,6 +39,7 @@ int Main(int argc, char** argv) {
                  "Robot description (TOML) for the subcommands that need one (replay); "
                  "default: $HEXAPOD_CONFIG or the shipped config/tigerbug.toml")
       ->check(CLI::ExistingFile);
+  app.fallthrough();  // `replay LOG --config FILE` as well as `--config FILE replay LOG`
 
   // record
   RecordOptions rec;
@@ -157,7 +160,8 @@ int Main(int argc, char** argv) {
       ->add_option("--tolerance", replay_options.tolerance_rad,
                    "Accept joint positions within this many radians (0: byte for byte)")
       ->check(hexapod::bus::FiniteRange(0.0, 3.15));
-  replay->add_option("--write", replay_options.write_path,
+  std::string write_path;
+  replay->add_option("--write", write_path,
                      "Write the log with the recomputed joint commands and gait status here "
                      "(to update a golden log on purpose)");
   gait::AddControllerFlags(*replay, &controller_flags);
@@ -198,11 +202,13 @@ int Main(int argc, char** argv) {
     return 0;
   }
   if (*replay) {
+    const auto start = std::chrono::steady_clock::now();
     const std::string description = config.empty() ? DefaultConfigPath() : config;
     RobotDescription robot = LoadRobotDescription(description);
+    const LoadedLog log = LoadLog(replay_log);
     // The recorded run's settings (its HEXAPOD_GAIT_CONFIG when the controller published
     // one); flags given here override them one by one.
-    RecordedSettings recorded = RecordedConfig(replay_log, &robot, controller_flags.rate_hz);
+    RecordedSettings recorded = RecordedConfig(log.input, &robot, controller_flags.rate_hz);
     gait::ControllerConfig& cfg = recorded.config;
     const bool logged = recorded.from_log;
     if (logged)
@@ -216,20 +222,25 @@ int Main(int argc, char** argv) {
                    "hexapod-log: warning: the run used another robot description (%s) than %s\n",
                    recorded.message->description_path.c_str(), description.c_str());
     }
+    if (logged) {
+      for (const CLI::Option* opt : replay->get_options()) {
+        if (opt->count() > 0 && opt->get_name() != "--write" && opt->get_name() != "--tolerance" &&
+            opt->get_name() != "LOG" && opt->get_name() != "--config")
+          std::printf("settings: %s given: overrides the log's\n", opt->get_name().c_str());
+      }
+    }
     gait::ApplyControllerFlags(*replay, controller_flags, /*only_given=*/logged, &cfg);
-    const auto start = std::chrono::steady_clock::now();
-    const ReplayResult result = Replay(replay_log, robot, cfg, replay_options);
+    const ReplayResult result = ReplayLog(log, robot, cfg, replay_options, write_path);
     const double cpu_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s", FormatReplay(result).c_str());
     const double run_s = static_cast<double>(result.compared) * result.period_s;
     if (result.compared > 0 && cpu_s > 0) {
-      std::printf("replayed %.2f s of control in %.3f s: %.0fx real time\n", run_s, cpu_s,
-                  run_s / cpu_s);
+      std::printf("replayed %.2f s of control in %.3f s (reading the log included): %.0fx real "
+                  "time\n",
+                  run_s, cpu_s, run_s / cpu_s);
     }
-    if (!replay_options.write_path.empty()) {
-      std::printf("wrote %s\n", replay_options.write_path.c_str());
-    }
+    if (!write_path.empty()) std::printf("wrote %s\n", write_path.c_str());
     if (result.ok()) return 0;
     return result.diverged > 0 ? 1 : 3;
   }

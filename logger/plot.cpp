@@ -1,18 +1,12 @@
 #include "logger/plot.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
 #include "bus/channels.h"
-#include "logger/log_reader.h"
 #include "logger/message_fields.h"
 
 namespace hexapod::logger {
@@ -20,16 +14,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct RawSeries {
-  std::vector<int64_t> t_us;
-  std::vector<std::vector<double>> values;
-  void Add(int64_t t, std::vector<double> v) {
-    t_us.push_back(t);
-    values.push_back(std::move(v));
-  }
-};
-
-std::vector<Sample> ToSamples(const RawSeries& raw, int64_t t0_us) {
+std::vector<Sample> ToSamples(const internal::RawSeries& raw, int64_t t0_us) {
   std::vector<Sample> out;
   out.reserve(raw.t_us.size());
   for (size_t i = 0; i < raw.t_us.size(); ++i) {
@@ -79,62 +64,61 @@ std::string Header(const std::string& name, int width, int height) {
 
 }  // namespace
 
-PlotData ExtractPlotData(const std::string& path, TimeBase time_base) {
-  LogReader reader(path);
-  RawSeries foot_z, lifted, cmd, state, truth, imu;
-  PlotData data;
-  while (const Event* ev = reader.Next()) {
-    const std::string type = DetectType(ev->channel, ev->data, ev->size);
-    const bool known_channel = ev->channel == channels::kGaitStatus ||
-                               ev->channel == channels::kJointCmd ||
-                               ev->channel == channels::kJointState ||
-                               ev->channel == channels::kSimTruth || ev->channel == channels::kImu;
-    if (!known_channel) continue;
-    const DecodeResult result = DecodeAs(type, ev->data, ev->size, [&](const auto& msg) {
-      using T = std::decay_t<decltype(msg)>;
-      const int64_t t = time_base == TimeBase::kLog ? ev->log_utime : msg.utime;
-      if constexpr (std::is_same_v<T, gait_status_t>) {
-        if (ev->channel != channels::kGaitStatus) return;
-        std::vector<double> z(6), up(6);
-        for (int leg = 0; leg < 6; ++leg) {
-          z[leg] = msg.foot_position[3 * leg + 2];
-          up[leg] = msg.lifted[leg] ? 1 : 0;
-        }
-        foot_z.Add(t, z);
-        lifted.Add(t, up);
-      } else if constexpr (std::is_same_v<T, joint_cmd_t>) {
-        if (ev->channel != channels::kJointCmd) return;
-        cmd.Add(t, std::vector<double>(msg.position, msg.position + 18));
-      } else if constexpr (std::is_same_v<T, joint_state_t>) {
-        if (ev->channel != channels::kJointState) return;
-        std::vector<double> q(18);
-        for (int j = 0; j < 18; ++j) q[j] = msg.valid[j] ? msg.position[j] : kNaN;
-        state.Add(t, q);
-      } else if constexpr (std::is_same_v<T, sim_truth_t>) {
-        if (ev->channel != channels::kSimTruth) return;
-        const auto rpy = RollPitchYaw(msg.orientation);
-        truth.Add(t, {msg.position[0], msg.position[1], msg.position[2], rpy[0], rpy[1], rpy[2]});
-      } else if constexpr (std::is_same_v<T, imu_t>) {
-        if (ev->channel != channels::kImu) return;
-        const auto rpy = RollPitchYaw(msg.orientation);
-        imu.Add(t, {kNaN, kNaN, kNaN, rpy[0], rpy[1], rpy[2]});
+void PlotDataBuilder::Add(const Event& ev) {
+  const bool plotted = ev.channel == channels::kGaitStatus || ev.channel == channels::kJointCmd ||
+                       ev.channel == channels::kJointState || ev.channel == channels::kSimTruth ||
+                       ev.channel == channels::kImu;
+  if (!plotted) return;
+  const std::string type = DetectType(ev.channel, ev.data, ev.size);
+  const DecodeResult result = DecodeAs(type, ev.data, ev.size, [&](const auto& msg) {
+    using T = std::decay_t<decltype(msg)>;
+    const int64_t t = time_base_ == TimeBase::kLog ? ev.log_utime : msg.utime;
+    if constexpr (std::is_same_v<T, gait_status_t>) {
+      if (ev.channel != channels::kGaitStatus) return;
+      std::vector<double> z(6), up(6);
+      for (int leg = 0; leg < 6; ++leg) {
+        z[leg] = msg.foot_position[3 * leg + 2];
+        up[leg] = msg.lifted[leg] ? 1 : 0;
       }
-    });
-    if (result != DecodeResult::kOk) ++data.skipped;
-  }
+      foot_z_.Add(t, z);
+      lifted_.Add(t, up);
+    } else if constexpr (std::is_same_v<T, joint_cmd_t>) {
+      if (ev.channel != channels::kJointCmd) return;
+      cmd_.Add(t, std::vector<double>(msg.position, msg.position + 18));
+    } else if constexpr (std::is_same_v<T, joint_state_t>) {
+      if (ev.channel != channels::kJointState) return;
+      std::vector<double> q(18);
+      for (int j = 0; j < 18; ++j) q[j] = msg.valid[j] ? msg.position[j] : kNaN;
+      state_.Add(t, q);
+    } else if constexpr (std::is_same_v<T, sim_truth_t>) {
+      if (ev.channel != channels::kSimTruth) return;
+      const auto rpy = RollPitchYaw(msg.orientation);
+      truth_.Add(t, {msg.position[0], msg.position[1], msg.position[2], rpy[0], rpy[1], rpy[2]});
+    } else if constexpr (std::is_same_v<T, imu_t>) {
+      if (ev.channel != channels::kImu) return;
+      const auto rpy = RollPitchYaw(msg.orientation);
+      imu_.Add(t, {kNaN, kNaN, kNaN, rpy[0], rpy[1], rpy[2]});
+    }
+  });
+  if (result != DecodeResult::kOk) ++skipped_;
+}
+
+PlotData PlotDataBuilder::Finish() const {
+  PlotData data;
+  data.skipped = skipped_;
   int64_t t0 = std::numeric_limits<int64_t>::max();
-  for (const RawSeries* s : {&foot_z, &cmd, &state, &truth, &imu}) {
+  for (const internal::RawSeries* s : {&foot_z_, &cmd_, &state_, &truth_, &imu_}) {
     if (!s->t_us.empty()) t0 = std::min(t0, *std::min_element(s->t_us.begin(), s->t_us.end()));
   }
-  data.foot_z = ToSamples(foot_z, t0);
-  data.lifted = ToSamples(lifted, t0);
-  data.joint_cmd = ToSamples(cmd, t0);
-  data.joint_state = ToSamples(state, t0);
-  if (!truth.t_us.empty()) {
-    data.body_pose = ToSamples(truth, t0);
+  data.foot_z = ToSamples(foot_z_, t0);
+  data.lifted = ToSamples(lifted_, t0);
+  data.joint_cmd = ToSamples(cmd_, t0);
+  data.joint_state = ToSamples(state_, t0);
+  if (!truth_.t_us.empty()) {
+    data.body_pose = ToSamples(truth_, t0);
     data.pose_source = "sim truth";
-  } else if (!imu.t_us.empty()) {
-    data.body_pose = ToSamples(imu, t0);
+  } else if (!imu_.t_us.empty()) {
+    data.body_pose = ToSamples(imu_, t0);
     data.pose_source = "IMU";
   }
   return data;
@@ -251,51 +235,6 @@ std::map<std::string, std::string> MakePlotFiles(const PlotData& data, TimeBase 
     files["body_pose.gp"] = gp;
   }
   return files;
-}
-
-std::vector<std::string> RunGnuplot(const std::map<std::string, std::string>& files,
-                                    const std::string& out_dir, const std::string& gnuplot) {
-  namespace fs = std::filesystem;
-  fs::create_directories(out_dir);
-  for (const auto& [name, text] : files) {
-    std::ofstream out(fs::path(out_dir) / name);
-    out << text;
-    if (!out.flush())
-      throw std::runtime_error("cannot write " + (fs::path(out_dir) / name).string());
-  }
-  std::vector<std::string> pngs;
-  for (const auto& [name, text] : files) {
-    if (fs::path(name).extension() != ".gp") continue;
-    // gnuplot runs in out_dir so the scripts' relative names resolve there.
-    int out_pipe[2];
-    if (::pipe(out_pipe) != 0) throw std::runtime_error("cannot create a pipe for gnuplot");
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::dup2(out_pipe[1], STDOUT_FILENO);
-      ::dup2(out_pipe[1], STDERR_FILENO);
-      ::close(out_pipe[0]);
-      ::close(out_pipe[1]);
-      if (::chdir(out_dir.c_str()) != 0) ::_exit(126);
-      ::execlp(gnuplot.c_str(), gnuplot.c_str(), name.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(out_pipe[1]);
-    std::string output;
-    char buf[512];
-    for (ssize_t n; (n = ::read(out_pipe[0], buf, sizeof buf)) > 0;) output.append(buf, n);
-    ::close(out_pipe[0]);
-    int status = -1;
-    if (pid < 0 || ::waitpid(pid, &status, 0) != pid) status = -1;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-      throw std::runtime_error("cannot run '" + gnuplot + "' (Debian package gnuplot-nox)");
-    }
-    const std::string png = (fs::path(out_dir) / fs::path(name).replace_extension(".png")).string();
-    if (status != 0 || !fs::exists(png) || fs::file_size(png) == 0) {
-      throw std::runtime_error("gnuplot failed on " + name + ": " + output);
-    }
-    pngs.push_back(png);
-  }
-  return pngs;
 }
 
 }  // namespace hexapod::logger

@@ -4,7 +4,7 @@
 // gnuplot-nox): foot height per leg (the paper's Fig. 4), a gait diagram (which feet are in
 // the air when), joint angles commanded vs measured, body pose (sim truth, else IMU).
 //
-// ExtractPlotData and MakePlotFiles are pure (log in, file contents out); RunGnuplot writes
+// PlotDataBuilder and MakePlotFiles are pure (events in, file contents out); gnuplot.h writes
 // the files and runs gnuplot.
 
 #include <array>
@@ -12,6 +12,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include "logger/log_event.h"
 
 namespace hexapod::logger {
 
@@ -35,20 +37,35 @@ struct PlotData {
   int64_t skipped = 0;              // events that did not decode
 };
 
-/// Reads the log at `path` (throws std::runtime_error when it cannot be opened). Times are
-/// seconds since the first event of the log in `time_base`'s clock (for kUtime: since the
-/// smallest utime among the plotted channels).
-PlotData ExtractPlotData(const std::string& path, TimeBase time_base);
+namespace internal {
+struct RawSeries {
+  std::vector<int64_t> t_us;
+  std::vector<std::vector<double>> values;
+  void Add(int64_t t, std::vector<double> v) {
+    t_us.push_back(t);
+    values.push_back(std::move(v));
+  }
+};
+}  // namespace internal
+
+/// Collects the plotted series from a log's events, in log order. Times are seconds since
+/// the first plotted event in `time_base`'s clock (for kUtime: since the smallest utime among
+/// the plotted channels).
+class PlotDataBuilder {
+ public:
+  explicit PlotDataBuilder(TimeBase time_base) : time_base_(time_base) {}
+  void Add(const Event& event);
+  PlotData Finish() const;
+
+ private:
+  TimeBase time_base_;
+  internal::RawSeries foot_z_, lifted_, cmd_, state_, truth_, imu_;
+  int64_t skipped_ = 0;
+};
 
 /// The data files and gnuplot scripts for the plots the data allows, by file name; each
 /// script writes NAME.png. `notes` gets one line per plot left out and why.
 std::map<std::string, std::string> MakePlotFiles(const PlotData& data, TimeBase time_base,
                                                  std::vector<std::string>* notes);
-
-/// Writes `files` into `out_dir` (created if missing) and runs `gnuplot` on every *.gp.
-/// Returns the PNG paths written. Throws std::runtime_error when gnuplot fails.
-std::vector<std::string> RunGnuplot(const std::map<std::string, std::string>& files,
-                                    const std::string& out_dir,
-                                    const std::string& gnuplot = "gnuplot");
 
 }  // namespace hexapod::logger

@@ -1,7 +1,7 @@
 #pragma once
 
 // `hexapod-log replay`: recomputes every HEXAPOD_JOINT_CMD of a log with the gait controller
-// core (gait::Controller) and compares it with the logged one.
+// core (gait::ControllerLcm) and compares it with the logged one.
 //
 // What is fed, for each logged joint command in tick order (see gait_controller/README.md):
 // - teleop: the command names the last teleop message the controller accepted before that
@@ -25,30 +25,26 @@
 //   the rest pose after its start-up window (startup_window_ticks unpublished ticks).
 // Then Tick(tick, utime, state_tick) with the logged values, encode, compare.
 //
-// Pure apart from reading (and, for --write, writing) log files: no clock, no socket.
+// Pure: the log's events in, the result (and the recomputed events) out. Replay reads the
+// events (replay_input.h), feeds them by the rules above (replay_feed.h), compares
+// (replay_compare.h) and rewrites; log_files.h reads and writes the files.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "gait_controller/controller.h"
+#include "gait_controller/controller_lcm.h"
+#include "logger/replay_compare.h"
+#include "logger/replay_input.h"
 #include "robot_model/description.h"
 
 namespace hexapod::logger {
 
 struct ReplayOptions {
   double tolerance_rad = 0;  // 0: byte for byte; > 0: positions within this, the rest exact
-  std::string write_path;    // non-empty: write the log with the recomputed commands here
-};
-
-struct Divergence {
-  int64_t tick = -1;
-  std::string field;   // e.g. "position_7" or "teleop_seq" ("" when the event is unusable)
-  int joint = -1;      // 0..17 when the field is a joint position
-  std::string logged;  // value as text
-  std::string recomputed;
-  std::string what;  // one line, human-readable
+  bool keep_recomputed = false;  // fill ReplayResult::recomputed (for --write)
 };
 
 struct ReplayResult {
@@ -62,7 +58,10 @@ struct ReplayResult {
   double period_s = 0;  // control period of the logged commands
   int64_t teleop_fed = 0, states_fed = 0, startup_ticks = 0;
   int64_t teleop_skipped = 0;            // logged before the controller was running: never received
-  std::vector<std::string> read_issues;  // damaged regions of the log file
+  std::vector<std::string> read_issues;  // damaged regions of the log file (the shell's)
+  /// With keep_recomputed: event index -> recomputed bytes, for the joint commands and the
+  /// gait statuses of the replayed ticks.
+  std::map<size_t, std::vector<uint8_t>> recomputed;
 
   /// True when every logged command was recomputed identically and nothing was missing.
   bool ok() const { return commands > 0 && diverged == 0 && problems.empty(); }
@@ -71,13 +70,6 @@ struct ReplayResult {
 /// The controller configuration replay uses by default: the process's defaults for
 /// `robot` (ControllerConfig::FromDescription).
 gait::ControllerConfig DefaultReplayConfig(const RobotDescription& robot);
-
-/// period_s of the first decodable HEXAPOD_JOINT_CMD of the log (0 when none).
-double FirstCommandPeriod(const std::string& path);
-
-/// The first decodable HEXAPOD_GAIT_CONFIG of a log (the recorded run's controller settings),
-/// if it has one.
-std::optional<gait_config_t> LoggedGaitConfig(const std::string& path);
 
 /// The settings to replay a log with: hexapod-gait's defaults for the description at the
 /// recorded control rate (rate_hz > 0 forces one; else the log's HEXAPOD_GAIT_CONFIG, else
@@ -89,12 +81,17 @@ struct RecordedSettings {
   bool from_log = false;                 // message applied
   std::string warning;                   // why a message could not be applied
 };
-RecordedSettings RecordedConfig(const std::string& path, RobotDescription* robot, double rate_hz);
+RecordedSettings RecordedConfig(const ReplayInput& input, RobotDescription* robot, double rate_hz);
 
-/// Replays the log at `path`. Throws std::runtime_error when the log cannot be read or
-/// (with write_path) written; content problems are reported in the result.
-ReplayResult Replay(const std::string& path, const RobotDescription& robot,
-                    const gait::ControllerConfig& config, const ReplayOptions& options);
+/// Replays the log's events (`input` = IndexLog(events)).
+ReplayResult Replay(const std::vector<LoggedEvent>& events, const ReplayInput& input,
+                    const RobotDescription& robot, const gait::ControllerConfig& config,
+                    const ReplayOptions& options);
+
+/// The log with the recomputed joint commands and gait statuses in place of the logged ones
+/// (result from Replay with keep_recomputed).
+std::vector<LoggedEvent> RewrittenLog(const std::vector<LoggedEvent>& events,
+                                      const ReplayResult& result);
 
 /// A multi-line report: counts, the first divergence (tick, joint, logged vs recomputed).
 std::string FormatReplay(const ReplayResult& result);

@@ -41,12 +41,6 @@ class SequenceVisitor {
   std::string stream;
 };
 
-struct Accumulator {
-  ChannelSummary summary;
-  std::vector<int64_t> gaps;
-  std::map<std::string, int64_t> last_seq;  // per stream
-};
-
 std::string Seconds(int64_t us) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(us) * 1e-6);
@@ -55,71 +49,67 @@ std::string Seconds(int64_t us) {
 
 }  // namespace
 
-LogSummary Summarize(const std::string& path) {
-  LogSummary out;
-  out.path = path;
-  LogReader reader(path);
-  out.file_bytes = reader.file_size();
-  std::map<std::string, Accumulator> channels;
-  bool first = true;
-  while (const Event* ev = reader.Next()) {
-    ++out.events;
-    if (first) out.first_log_utime = ev->log_utime;
-    first = false;
-    out.last_log_utime = ev->log_utime;
-    if (IsLcmSelfTest(ev->channel)) {
-      ++out.self_test_events;
-      continue;
-    }
-    Accumulator& acc = channels[ev->channel];
-    ChannelSummary& s = acc.summary;
-    if (s.events == 0) {
-      s.channel = ev->channel;
-      s.first_log_utime = ev->log_utime;
-    } else {
-      const int64_t gap = ev->log_utime - s.last_log_utime;
-      acc.gaps.push_back(gap);
-      if (gap > s.max_gap_us) {
-        s.max_gap_us = gap;
-        s.max_gap_at_us = s.last_log_utime;
-      }
-    }
-    ++s.events;
-    s.last_log_utime = ev->log_utime;
-
-    if (ev->channel == channels::kLoggerMark) {
-      s.type_name = "(stop marker)";  // hexapod-log record's own, raw text
-      continue;
-    }
-    const std::string type = DetectType(ev->channel, ev->data, ev->size);
-    if (type.empty()) {
-      if (TypeForChannel(ev->channel).empty()) {
-        ++s.unknown;
-      } else {
-        ++s.malformed;
-      }
-      continue;
-    }
-    if (s.type_name.empty()) s.type_name = type;
-    const DecodeResult result = DecodeAs(type, ev->data, ev->size, [&](const auto& msg) {
-      SequenceVisitor seq;
-      VisitFields(msg, seq);
-      if (seq.seq_field.empty()) return;
-      s.seq_field = seq.seq_field;
-      auto it = acc.last_seq.find(seq.stream);
-      if (it != acc.last_seq.end()) {
-        const int64_t step = seq.seq - it->second;
-        if (step > 1) s.dropped += step - 1;
-        if (step <= 0) ++s.out_of_order;
-        it->second = seq.seq;
-      } else {
-        acc.last_seq.emplace(seq.stream, seq.seq);
-      }
-    });
-    if (result != DecodeResult::kOk) ++s.malformed;
+void LogSummarizer::Add(const Event& event) {
+  const Event* ev = &event;
+  ++out_.events;
+  if (out_.events == 1) out_.first_log_utime = ev->log_utime;
+  out_.last_log_utime = ev->log_utime;
+  if (IsLcmSelfTest(ev->channel)) {
+    ++out_.self_test_events;
+    return;
   }
-  for (auto& [name, acc] : channels) {
-    ChannelSummary& s = acc.summary;
+  internal::ChannelAccumulator& acc = channels_[ev->channel];
+  ChannelSummary& s = acc.summary;
+  if (s.events == 0) {
+    s.channel = ev->channel;
+    s.first_log_utime = ev->log_utime;
+  } else {
+    const int64_t gap = ev->log_utime - s.last_log_utime;
+    acc.gaps.push_back(gap);
+    if (gap > s.max_gap_us) {
+      s.max_gap_us = gap;
+      s.max_gap_at_us = s.last_log_utime;
+    }
+  }
+  ++s.events;
+  s.last_log_utime = ev->log_utime;
+
+  if (ev->channel == channels::kLoggerMark) {
+    s.type_name = "(stop marker)";  // hexapod-log record's own, raw text
+    return;
+  }
+  const std::string type = DetectType(ev->channel, ev->data, ev->size);
+  if (type.empty()) {
+    if (TypeForChannel(ev->channel).empty()) {
+      ++s.unknown;
+    } else {
+      ++s.malformed;
+    }
+    return;
+  }
+  if (s.type_name.empty()) s.type_name = type;
+  const DecodeResult result = DecodeAs(type, ev->data, ev->size, [&](const auto& msg) {
+    SequenceVisitor seq;
+    VisitFields(msg, seq);
+    if (seq.seq_field.empty()) return;
+    s.seq_field = seq.seq_field;
+    auto it = acc.last_seq.find(seq.stream);
+    if (it != acc.last_seq.end()) {
+      const int64_t step = seq.seq - it->second;
+      if (step > 1) s.dropped += step - 1;
+      if (step <= 0) ++s.out_of_order;
+      it->second = seq.seq;
+    } else {
+      acc.last_seq.emplace(seq.stream, seq.seq);
+    }
+  });
+  if (result != DecodeResult::kOk) ++s.malformed;
+}
+
+LogSummary LogSummarizer::Finish() const {
+  LogSummary out = out_;
+  for (const auto& [name, acc] : channels_) {
+    ChannelSummary s = acc.summary;
     s.streams = static_cast<int64_t>(acc.last_seq.size());
     s.max_gap_at_us -= out.first_log_utime;
     if (!acc.gaps.empty()) {
@@ -134,7 +124,6 @@ LogSummary Summarize(const std::string& path) {
     }
     out.channels.push_back(s);
   }
-  out.issues = reader.issues();
   return out;
 }
 

@@ -4,10 +4,11 @@
 // sequence numbers missing from the log (lost by the network or the logger).
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
-#include "logger/log_reader.h"
+#include "logger/log_event.h"
 
 namespace hexapod::logger {
 
@@ -41,8 +42,25 @@ struct LogSummary {
   std::vector<ReadIssue> issues;         // damaged regions of the file
 };
 
-/// Reads the whole log at `path`. Throws std::runtime_error when it cannot be opened.
-LogSummary Summarize(const std::string& path);
+namespace internal {
+struct ChannelAccumulator {
+  ChannelSummary summary;
+  std::vector<int64_t> gaps;
+  std::map<std::string, int64_t> last_seq;  // per stream
+};
+}  // namespace internal
+
+/// Builds a summary from the events of a log, in log order. Pure: events in, figures out
+/// (the shell, log_files.h, reads the file and fills in its path, size and damaged regions).
+class LogSummarizer {
+ public:
+  void Add(const Event& event);
+  LogSummary Finish() const;
+
+ private:
+  LogSummary out_;
+  std::map<std::string, internal::ChannelAccumulator> channels_;
+};
 
 /// A human-readable table.
 std::string FormatSummary(const LogSummary& summary);

@@ -26,7 +26,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME simulator_test SOURCES test/simulator_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME sim_lcm_test SOURCES test/sim_lcm_test.cpp LIBS hexapod_sim_lcm)
   # Walking: the simulator core driven in-process, in lockstep, by the gait controller core.
-  hexapod_add_test(NAME walking_test SOURCES test/walking_test.cpp LIBS hexapod_sim_lcm hexapod_gait_core hexapod_command_script TIMEOUT 600)
+  hexapod_add_test(NAME walking_test SOURCES test/walking_test.cpp LIBS hexapod_sim_lcm hexapod_controller_lcm hexapod_command_script TIMEOUT 600)
   # The process itself over real udpm, inside a private network namespace.
   hexapod_add_test(NAME sim_lockstep_test SOURCES test/sim_lockstep_test.cpp
     LIBS hexapod_bus hexapod_robot nlohmann_json::nlohmann_json NETNS TIMEOUT 300)

@@ -17,7 +17,7 @@
 #include <numbers>
 #include <utility>
 
-#include "gait_controller/controller.h"
+#include "gait_controller/controller_lcm.h"
 #include "gait_controller/diff_ik.h"
 #include "gait_controller/gait_core.h"
 
@@ -185,7 +185,7 @@ BENCHMARK(BM_GaitCoreStep);
 
 // Controller::Tick with a new teleop message each tick (validation, lock, guard, joint_cmd_t).
 void BM_ControllerTick(benchmark::State& state) {
-  Controller ctl(Robot(), ControllerConfig::FromDescription(Robot()));
+  ControllerLcm ctl(Robot(), ControllerConfig::FromDescription(Robot()));
   joint_state_t s{};
   s.source = joint_state_t::SOURCE_SIM;
   for (int i = 0; i < kNumLegs; ++i)

@@ -1,7 +1,10 @@
 // Tests gait_controller/controller.cpp: start-up, the driver lock, the deadman, e-stop,
-// validation and the output guard, with no bus (the process tests use real udpm).
+// validation (input_guard.cpp) and the output guard, with no bus, driven through the message
+// translator (controller_lcm.h) as the shells drive it (the process tests use real udpm).
 
 #include "gait_controller/controller.h"
+
+#include "gait_controller/controller_lcm.h"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -50,14 +53,14 @@ int Lifted(const gait_status_t& s) {
   return n;
 }
 
-int64_t Rejects(const Controller& c, const std::string& reason) {
-  auto it = c.rejects().find(reason);
-  return it == c.rejects().end() ? 0 : it->second;
+int64_t Rejects(const ControllerLcm& c, const std::string& reason) {
+  auto it = c.controller().rejects().find(reason);
+  return it == c.controller().rejects().end() ? 0 : it->second;
 }
 
 // A controller already standing (started from a measured home pose), driven by "pilot".
 struct Rig {
-  Controller c{Robot(), ControllerConfig::FromDescription(Robot())};
+  ControllerLcm c{Robot(), ControllerConfig::FromDescription(Robot())};
   int64_t tick = 0, seq = 0;
   joint_cmd_t last{};
   Rig() {
@@ -72,7 +75,7 @@ struct Rig {
 
 TEST(ControllerTest, StartsFromAMeasuredPoseOrAfterTheWindowFromRest) {
   {
-    Controller c(Robot(), ControllerConfig::FromDescription(Robot()));
+    ControllerLcm c(Robot(), ControllerConfig::FromDescription(Robot()));
     const std::array<double, 3> q = {0.1, 0.8, 0.2};
     c.OnJointState(State(0, q));
     joint_cmd_t out = c.Tick(0, 0);
@@ -82,7 +85,7 @@ TEST(ControllerTest, StartsFromAMeasuredPoseOrAfterTheWindowFromRest) {
   }
   {
     ControllerConfig cfg = ControllerConfig::FromDescription(Robot());
-    Controller c(Robot(), cfg);
+    ControllerLcm c(Robot(), cfg);
     for (int t = 0; t < cfg.startup_window_ticks; ++t) {
       c.Tick(t, 0);
       EXPECT_FALSE(c.started());
@@ -260,15 +263,15 @@ TEST(ControllerTest, EstopFromAnySenderHoldsThePoseWithTorqueOff) {
   // Only the lock holder clears it.
   r.c.OnTeleop(Cmd("bystander", 2, 0, teleop_cmd_t::MODE_RESET));
   r.Step();
-  EXPECT_TRUE(r.c.estop());
+  EXPECT_TRUE(r.c.controller().estop());
   r.Send(0, teleop_cmd_t::MODE_RESET);
   r.Step();
-  EXPECT_FALSE(r.c.estop());
+  EXPECT_FALSE(r.c.controller().estop());
   EXPECT_TRUE(r.last.torque_enable);
 }
 
 TEST(ControllerTest, StandAndSitOnRequest) {
-  Controller c(Robot(), ControllerConfig::FromDescription(Robot()));
+  ControllerLcm c(Robot(), ControllerConfig::FromDescription(Robot()));
   c.OnJointState(State(0, Robot().rest_rad));
   int64_t t = 0, seq = 0;
   c.Tick(t++, 0);
@@ -288,7 +291,7 @@ TEST(ControllerTest, StandAndSitOnRequest) {
 TEST(ControllerTest, AutoStand) {
   ControllerConfig cfg = ControllerConfig::FromDescription(Robot());
   cfg.auto_stand = true;
-  Controller c(Robot(), cfg);
+  ControllerLcm c(Robot(), cfg);
   c.OnJointState(State(0, Robot().rest_rad));
   for (int t = 0; t < 400; ++t) c.Tick(t, 0);
   EXPECT_EQ(c.Status().mode, gait_status_t::MODE_STANDING);
@@ -348,7 +351,7 @@ RC_GTEST_PROP(ControllerProp, CommandsAreAlwaysSafe, ()) {
   };
   ControllerConfig cfg = ControllerConfig::FromDescription(Robot());
   cfg.core.ik_mode = *rc::gen::element(IkMode::kClosedLoop, IkMode::kOpenLoop);
-  Controller c(Robot(), cfg);
+  ControllerLcm c(Robot(), cfg);
   RobotDescription robot = Robot();
   const double max_step = robot.MaxJointStepRad();
   joint_cmd_t prev{};

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bus/channels.h"
-#include "gait_controller/controller.h"
+#include "gait_controller/controller_lcm.h"
 #include "logger/test/log_test_util.h"
 
 namespace hexapod::logger::testing {
@@ -45,7 +45,7 @@ inline joint_state_t HomeState(const RobotDescription& robot, int64_t seq, int64
 // state per tick, named by state_tick; else one state at the start and the wall clock.
 inline std::vector<RawEvent> RecordRun(const RobotDescription& robot, bool lockstep,
                                        int ticks = 260) {
-  gait::Controller c(robot, gait::ControllerConfig::FromDescription(robot));
+  gait::ControllerLcm c(robot, gait::ControllerConfig::FromDescription(robot));
   std::vector<RawEvent> log;
   const int64_t t0 = 1'700'000'000'000'000;
   int64_t seq = 0, other_seq = 0;

@@ -2,6 +2,7 @@
 // name, arrays flattened with indices; damaged logs and unknown channels give clear errors.
 
 #include "logger/export.h"
+#include "logger/log_files.h"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 
 #include "bus/channels.h"
 #include "logger/log_reader.h"
-#include "logger/replay.h"
+#include "logger/log_files.h"
 #include "logger/test/log_test_util.h"
 
 namespace hexapod::logger {
@@ -28,9 +28,9 @@ TEST_P(GoldenLogTest, ReplaysBitForBit) {
   ASSERT_TRUE(std::filesystem::exists(Path())) << Path();
   // With the settings the log records (HEXAPOD_GAIT_CONFIG), as `hexapod-log replay` does.
   RobotDescription robot = robot_;
-  const RecordedSettings settings = RecordedConfig(Path(), &robot, 0);
+  const RecordedSettings settings = RecordedConfig(LoadLog(Path()).input, &robot, 0);
   EXPECT_TRUE(settings.from_log) << settings.warning;
-  const ReplayResult r = Replay(Path(), robot, settings.config, {});
+  const ReplayResult r = ReplayLog(LoadLog(Path()), robot, settings.config, {});
   EXPECT_TRUE(r.ok()) << FormatReplay(r);
   EXPECT_GT(r.commands, 100);
   EXPECT_EQ(r.identical, r.commands);
@@ -56,8 +56,8 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
   bytes[flip_at] ^= 0x01;
   testing::WriteBytes(dir.File("flipped.lcmlog"), bytes);
   RobotDescription robot = robot_;
-  const RecordedSettings settings = RecordedConfig(dir.File("flipped.lcmlog"), &robot, 0);
-  const ReplayResult r = Replay(dir.File("flipped.lcmlog"), robot, settings.config, {});
+  const RecordedSettings settings = RecordedConfig(LoadLog(dir.File("flipped.lcmlog")).input, &robot, 0);
+  const ReplayResult r = ReplayLog(LoadLog(dir.File("flipped.lcmlog")), robot, settings.config, {});
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.diverged, 1);
   ASSERT_TRUE(r.first.has_value());
@@ -77,14 +77,14 @@ TEST(GoldenLogNegativeTest, TheSettingsComeFromTheLog) {
   // --touchdown-timeout 0: the log says so, and hexapod-gait's defaults do not replay it.
   const std::string path = kData + "paper_flags.lcmlog";
   RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
-  const RecordedSettings s = RecordedConfig(path, &robot, 0);
+  const RecordedSettings s = RecordedConfig(LoadLog(path).input, &robot, 0);
   ASSERT_TRUE(s.from_log);
   EXPECT_EQ(s.config.core.ik_mode, gait::IkMode::kOpenLoop);
   EXPECT_FALSE(s.config.core.recentre);
   EXPECT_EQ(s.config.core.touchdown_timeout_ticks, 0);
   EXPECT_TRUE(s.message->lockstep);
   EXPECT_EQ(s.message->description_hash, FileHash(HEXAPOD_DEFAULT_CONFIG));
-  const ReplayResult r = Replay(path, robot, DefaultReplayConfig(robot), {});
+  const ReplayResult r = ReplayLog(LoadLog(path), robot, DefaultReplayConfig(robot), {});
   EXPECT_FALSE(r.ok());
   EXPECT_GT(r.diverged, 0);
 }
@@ -95,7 +95,7 @@ TEST(GoldenLogNegativeTest, ChangedGaitParameterIsADivergence) {
     RobotDescription changed = robot;
     changed.gait.foot_height_m += 0.002;  // 2 mm higher swing apex
     const ReplayResult r =
-        Replay(kData + name + ".lcmlog", changed, DefaultReplayConfig(changed), {});
+        ReplayLog(LoadLog(kData + name + ".lcmlog"), changed, DefaultReplayConfig(changed), {});
     EXPECT_FALSE(r.ok()) << name;
     ASSERT_TRUE(r.first.has_value()) << name;
     EXPECT_GE(r.first->joint, 0) << name << ": " << r.first->what;
@@ -103,7 +103,7 @@ TEST(GoldenLogNegativeTest, ChangedGaitParameterIsADivergence) {
   RobotDescription slower = robot;
   slower.gait.k_max = 12;
   EXPECT_FALSE(
-      Replay(kData + "walk_straight.lcmlog", slower, DefaultReplayConfig(slower), {}).ok());
+      ReplayLog(LoadLog(kData + "walk_straight.lcmlog"), slower, DefaultReplayConfig(slower), {}).ok());
 }
 
 TEST(GoldenLogNegativeTest, TheRecordedRunsDoWhatTheirNamesSay) {

@@ -2,6 +2,8 @@
 // in-process), the gnuplot scripts (axes with units), and real PNGs from gnuplot. The PNGs
 // stay in <build>/tests/plot_test_out for a look.
 
+#include "logger/gnuplot.h"
+#include "logger/log_files.h"
 #include "logger/plot.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +12,7 @@
 #include <filesystem>
 
 #include "bus/channels.h"
-#include "gait_controller/controller.h"
+#include "gait_controller/controller_lcm.h"
 #include "hexapod/sim_truth_t.hpp"
 #include "logger/test/log_test_util.h"
 
@@ -21,7 +23,7 @@ namespace {
 // state that lags the command by one tick, sim truth moving forward and yawing slowly.
 std::vector<testing::RawEvent> WalkLog(bool with_truth) {
   const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
-  gait::Controller c(robot, gait::ControllerConfig::FromDescription(robot));
+  gait::ControllerLcm c(robot, gait::ControllerConfig::FromDescription(robot));
   std::vector<testing::RawEvent> log;
   joint_state_t state{};
   state.source = joint_state_t::SOURCE_SIM;

@@ -3,7 +3,7 @@
 // wall-clock style. These are tests of the replay logic; the golden logs recorded from the
 // real processes are replayed by tests/data (see logger/README.md).
 
-#include "logger/replay.h"
+#include "logger/log_files.h"
 
 #include <gtest/gtest.h>
 
@@ -28,8 +28,9 @@ class ReplayTest : public ::testing::TestWithParam<bool> {
     log_ = RecordRun(robot_, GetParam());
     testing::WriteLog(path_ = dir_.File("run.lcmlog"), log_);
   }
-  ReplayResult Run(const std::string& path, ReplayOptions options = {}) {
-    return Replay(path, robot_, config_, options);
+  ReplayResult Run(const std::string& path, ReplayOptions options = {},
+                   const std::string& write_path = "") {
+    return ReplayLog(LoadLog(path), robot_, config_, options, write_path);
   }
   // Index of the n-th joint command event.
   size_t CommandEvent(int n) const {
@@ -129,16 +130,15 @@ TEST_P(ReplayTest, WriteProducesALogThatReplaysAndRepairsADamagedOne) {
   const size_t i = CommandEvent(50);
   log_[i].data[log_[i].data.size() - 20] ^= 0x40;
   testing::WriteLog(path_, log_);
-  ReplayOptions write;
-  write.write_path = dir_.File("fixed.lcmlog");
-  EXPECT_FALSE(Run(path_, write).ok());
-  const ReplayResult again = Run(write.write_path);
+  const std::string fixed = dir_.File("fixed.lcmlog");
+  EXPECT_FALSE(Run(path_, {}, fixed).ok());
+  const ReplayResult again = Run(fixed);
   EXPECT_TRUE(again.ok()) << FormatReplay(again);
   // Its joint commands are the original, undamaged run's, byte for byte. (Gait status is
   // recomputed too, but an ignored message's reject count may land one tick later: replay
   // feeds teleop up to the message each command names.)
   const std::vector<RawEvent> original = RecordRun(robot_, GetParam());
-  LogReader written(write.write_path);
+  LogReader written(fixed);
   size_t k = 0;
   int commands = 0;
   while (const Event* ev = written.Next()) {
@@ -173,7 +173,7 @@ TEST(ReplayStartupTest, StartFromRestAfterTheStartupWindowIsReproduced) {
   const RobotDescription robot = Robot();
   gait::ControllerConfig config = DefaultReplayConfig(robot);
   config.auto_stand = true;
-  gait::Controller c(robot, config);
+  gait::ControllerLcm c(robot, config);
   std::vector<RawEvent> log;
   for (int64_t tick = 1000; tick < 1200; ++tick) {
     const joint_cmd_t cmd = c.Tick(tick, tick * 20000, -1);
@@ -182,11 +182,11 @@ TEST(ReplayStartupTest, StartFromRestAfterTheStartupWindowIsReproduced) {
   ASSERT_EQ(log.size(), 200u - config.startup_window_ticks);
   testing::TempDir dir;
   testing::WriteLog(dir.File("rest.lcmlog"), log);
-  const ReplayResult r = Replay(dir.File("rest.lcmlog"), robot, config, {});
+  const ReplayResult r = ReplayLog(LoadLog(dir.File("rest.lcmlog")), robot, config, {});
   EXPECT_TRUE(r.ok()) << FormatReplay(r);
   EXPECT_EQ(r.startup_ticks, config.startup_window_ticks);
   config.auto_stand = false;
-  EXPECT_FALSE(Replay(dir.File("rest.lcmlog"), robot, config, {}).ok()) << "config matters";
+  EXPECT_FALSE(ReplayLog(LoadLog(dir.File("rest.lcmlog")), robot, config, {}).ok()) << "config matters";
 }
 
 }  // namespace
@@ -201,7 +201,7 @@ TEST(ReplayStartupTest, WallClockTeleopLoggedBeforeTheControllerRanIsNotFed) {
   // early messages would arm it and the replay would walk.
   const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
   const gait::ControllerConfig config = DefaultReplayConfig(robot);
-  gait::Controller c(robot, config);
+  gait::ControllerLcm c(robot, config);
   std::vector<RawEvent> log;
   const int64_t t0 = 1'700'000'000'000'000;
   int64_t seq = 0;
@@ -230,7 +230,7 @@ TEST(ReplayStartupTest, WallClockTeleopLoggedBeforeTheControllerRanIsNotFed) {
   ASSERT_EQ(walking_ticks, 0) << "the recorded controller was never armed";
   testing::TempDir dir;
   testing::WriteLog(dir.File("late.lcmlog"), log);
-  const ReplayResult r = Replay(dir.File("late.lcmlog"), robot, config, {});
+  const ReplayResult r = ReplayLog(LoadLog(dir.File("late.lcmlog")), robot, config, {});
   EXPECT_TRUE(r.ok()) << FormatReplay(r);
   EXPECT_EQ(r.teleop_skipped, 25);
 }
@@ -244,7 +244,7 @@ TEST(ReplayWallClockTest, AStateLoggedBeforeACommandButReceivedAfterItsTickWaits
   // wait for their feet and the exact state matters.
   const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
   const gait::ControllerConfig config = DefaultReplayConfig(robot);
-  gait::Controller c(robot, config);
+  gait::ControllerLcm c(robot, config);
   std::vector<RawEvent> log;
   const int64_t t0 = 1'700'000'000'000'000;
   joint_state_t state = testing::HomeState(robot, 0, -1, t0);
@@ -273,7 +273,7 @@ TEST(ReplayWallClockTest, AStateLoggedBeforeACommandButReceivedAfterItsTickWaits
   ASSERT_GT(waits, 0) << "no touch-down waits: the test does not exercise the states";
   testing::TempDir dir;
   testing::WriteLog(dir.File("race.lcmlog"), log);
-  const ReplayResult r = Replay(dir.File("race.lcmlog"), robot, config, {});
+  const ReplayResult r = ReplayLog(LoadLog(dir.File("race.lcmlog")), robot, config, {});
   EXPECT_TRUE(r.ok()) << FormatReplay(r);
   EXPECT_EQ(r.identical, 150);
 }

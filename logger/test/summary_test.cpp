@@ -1,6 +1,7 @@
 // Tests logger/summary.cpp: counts, rates, gaps and missing sequence numbers per channel and
 // per sender; unknown channels, self-test events and damage are reported.
 
+#include "logger/log_files.h"
 #include "logger/summary.h"
 
 #include <gtest/gtest.h>

@@ -19,7 +19,7 @@
 #include <numbers>
 #include <string>
 
-#include "gait_controller/controller.h"
+#include "gait_controller/controller_lcm.h"
 #include "sim_ode/sim_lcm.h"
 #include "sim_ode/simulator.h"
 #include "teleop/command_script.h"
@@ -70,12 +70,12 @@ class Lockstep {
   }
 
   Simulator& sim() { return sim_; }
-  const gait::Controller& controller() const { return controller_; }
+  const gait::ControllerLcm& controller() const { return controller_; }
   const gait_status_t& status() const { return status_; }
 
  private:
   Simulator sim_;
-  gait::Controller controller_;
+  gait::ControllerLcm controller_;
   gait_status_t status_{};
   int64_t seq_ = 0;
 };
@@ -248,7 +248,7 @@ TEST(WalkingTest, DemoMissionFromRest) {
   const teleop::CommandScript script =
       teleop::LoadCommandScript(std::string(HEXAPOD_SOURCE_DIR) + "/missions/demo.txt");
   Simulator sim(Robot(), LoadSimConfig(DefaultSimConfigPath()), StartPose::kRest);
-  gait::Controller controller(Robot(), gait::ControllerConfig::FromDescription(Robot()));
+  gait::ControllerLcm controller(Robot(), gait::ControllerConfig::FromDescription(Robot()));
   const double rest_height = sim.observation().truth.body.position.z();
   const double home_height = StandingHeight(Robot(), UniformPose(Robot().home_rad));
   double max_height = 0, x_at_4s = 0, x_at_9s = 0;

@@ -1,0 +1,45 @@
+#include "logger/replay_input.h"
+
+#include "bus/channels.h"
+#include "bus/decode.h"
+
+namespace hexapod::logger {
+namespace {
+
+template <class T>
+bool Decode(const LoggedEvent& ev, T* msg) {
+  return bus::DecodeMessage(ev.data.data(), static_cast<int64_t>(ev.data.size()), msg) ==
+         bus::DecodeStatus::kOk;
+}
+
+}  // namespace
+
+ReplayInput IndexLog(const std::vector<LoggedEvent>& events) {
+  ReplayInput in;
+  gait_status_t status;  // decoded into again and again: its strings and arrays are reused
+  for (size_t index = 0; index < events.size(); ++index) {
+    const LoggedEvent& e = events[index];
+    if (e.channel == channels::kTeleop) {
+      teleop_cmd_t m;
+      if (Decode(e, &m)) in.teleops.push_back({index, std::move(m)});
+    } else if (e.channel == channels::kJointState) {
+      joint_state_t m;
+      if (Decode(e, &m)) in.states.push_back({index, m});
+    } else if (e.channel == channels::kGaitStatus) {
+      if (Decode(e, &status)) in.statuses.push_back({index, {status.tick, status.utime}});
+    } else if (e.channel == channels::kJointCmd) {
+      joint_cmd_t m;
+      if (Decode(e, &m)) {
+        in.cmds.push_back({index, std::move(m)});
+      } else {
+        in.undecodable_cmds.push_back(index);
+      }
+    } else if (e.channel == channels::kGaitConfig && !in.gait_config) {
+      gait_config_t m;
+      if (Decode(e, &m)) in.gait_config = std::move(m);
+    }
+  }
+  return in;
+}
+
+}  // namespace hexapod::logger
