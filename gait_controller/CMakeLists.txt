@@ -1,7 +1,8 @@
 # gait_controller: the paper's kinematics, body manipulation and gaits as a pure library
 # (hexapod_gait_core), the Controller every consumer uses, and the processes and tools built
 # on it. See README.md.
-add_library(hexapod_gait_core SHARED gait_table.cpp body_motion.cpp diff_ik.cpp gait_core.cpp
+add_library(hexapod_gait_core SHARED gait_table.cpp body_motion.cpp diff_ik.cpp gait_core_config.cpp
+  gait_core.cpp gait_sequences.cpp touchdown.cpp
   controller_config.cpp input_guard.cpp controller.cpp)
 target_include_directories(hexapod_gait_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_gait_core PUBLIC hexapod_robot Eigen3::Eigen)

@@ -141,6 +141,32 @@ RC_GTEST_PROP(GaitCoreProp, PushersMoveMinusVOverNMinusOnePerPhase, ()) {
   for (int i = 0; i < kNumLegs; ++i) RC_ASSERT((g.targets()[i] - g.home_feet()[i]).norm() < 1e-14);
 }
 
+TEST(GaitCoreTest, AStateRestoredIntoAnotherCoreContinuesBitForBit) {
+  // The constant model apart from the copyable state (GaitModel / GaitState): a snapshot
+  // taken mid-walk, restored into a fresh core, continues exactly as the original does.
+  GaitCore a = Standing(Config());
+  MotionCommand c;
+  c.walk_m = Eigen::Vector2d(0.03, 0.01);
+  c.yaw_rate = 0.2;
+  c.body_rate = Eigen::Vector3d(0.0, 0.05, 0.0);
+  for (int t = 0; t < 37; ++t) a.Step(c);  // mid-swing
+  ASSERT_TRUE(a.swinging());
+  const GaitState snapshot = a.state();
+  GaitCore b(Robot(), Config());
+  b.Restore(snapshot);
+  for (int t = 0; t < 200; ++t) {
+    a.Step(c);
+    b.Step(c);
+    for (int i = 0; i < kNumLegs; ++i) ASSERT_EQ(a.joints()[i], b.joints()[i]) << "tick " << t;
+  }
+  EXPECT_EQ(a.phase(), b.phase());
+  // And the snapshot is a value: stepping the original did not change it.
+  GaitCore c2(Robot(), Config());
+  c2.Restore(snapshot);
+  EXPECT_EQ(c2.joints()[0], snapshot.q[0]);
+  EXPECT_NE(c2.joints()[0], a.joints()[0]);
+}
+
 TEST(GaitCoreTest, PairGaitCycleAdvancesOnePointFiveV) {
   GaitCore g = Standing(Config());
   MotionCommand c;

@@ -1,0 +1,22 @@
+#pragma once
+
+// Touch-down confirmation: how high above the ground each foot is, as the robot itself
+// measures it. The core waits at the end of a swing until its feet are down
+// (GaitCore::AwaitTouchdown, touchdown.cpp).
+
+#include <array>
+
+#include "gait_controller/gait_core_config.h"
+#include "robot_model/kinematics.h"
+
+namespace hexapod::gait {
+
+/// Touch-down confirmation's measure: each foot's height (m) above the ground as the robot
+/// itself measures it, the least-squares plane z = a + b x + c y through the measured feet
+/// (FK of `measured`, centre frame) of the legs marked in `stance`. A tilted or sagging body
+/// cancels out, since both sides come from the same encoders. NaN everywhere when fewer than
+/// three stance feet span a plane.
+std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
+                                               const JointArray& measured,
+                                               const std::array<bool, kNumLegs>& stance);
+}  // namespace hexapod::gait
