@@ -8,7 +8,10 @@ add_library(hexapod_servo_core STATIC
   protocol.cpp
   calibration.cpp
   bus_client.cpp
-  driver.cpp)
+  driver.cpp
+  driver_startup.cpp
+  driver_goals.cpp
+  driver_health.cpp)
 target_include_directories(hexapod_servo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_servo_core PUBLIC hexapod_robot PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(hexapod_servo_core PRIVATE
@@ -23,7 +26,7 @@ target_link_libraries(hexapod_servo_serial PUBLIC hexapod_servo_core PRIVATE Pkg
 find_package(Threads REQUIRED)
 
 # The emulator: its core (fake XL430 servos behind a byte stream, pure) and its pty shell.
-add_library(hexapod_servo_emu_core STATIC emulator/emulated_bus.cpp emulator/emulator_bus.cpp)
+add_library(hexapod_servo_emu_core STATIC emulator/emulated_servos.cpp emulator/in_memory_bus.cpp)
 target_link_libraries(hexapod_servo_emu_core PUBLIC hexapod_servo_core
                       PRIVATE nlohmann_json::nlohmann_json)
 add_library(hexapod_servo_pty STATIC emulator/pty_emulator.cpp)
@@ -39,7 +42,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME servo_protocol_test SOURCES test/protocol_test.cpp LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_calibration_test SOURCES test/calibration_test.cpp LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_driver_test SOURCES test/driver_test.cpp LIBS hexapod_servo_emu_core)
-  hexapod_add_test(NAME servo_emulated_bus_test SOURCES emulator/test/emulated_bus_test.cpp
+  hexapod_add_test(NAME servo_emulated_servos_test SOURCES emulator/test/emulated_servos_test.cpp
                    LIBS hexapod_servo_emu_core)
 endif()
 

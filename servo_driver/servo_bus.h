@@ -3,7 +3,7 @@
 // The servo bus as the driver sees it: a half-duplex byte pipe that sends a request and
 // hands back what arrives until the caller has what it expects or a timeout passes.
 // Implementations: SerialBus (serial_bus.h, a real tty through LibSerial) and, for tests,
-// EmulatorBus (emulator/emulator_bus.h, the emulated servos in memory).
+// InMemoryBus (emulator/in_memory_bus.h, the emulated servos in memory).
 
 #include <cstdint>
 #include <functional>

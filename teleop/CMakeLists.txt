@@ -8,7 +8,7 @@ target_link_libraries(hexapod_command_script PUBLIC hexapod_lcmtypes)
 # The pure core: gamepad/keyboard mapping, mapping file, virtual gamepad file, publish
 # schedule. No SDL, no LCM sockets, no clock.
 add_library(hexapod_teleop_core STATIC
-  mapping.cpp mapping_config.cpp keyboard.cpp virtual_gamepad_script.cpp publish_schedule.cpp
+  gamepad_layout.cpp dead_zone.cpp mapping_config.cpp mapping.cpp teleop_messages.cpp keyboard.cpp virtual_gamepad_script.cpp publish_schedule.cpp
   script_player.cpp)
 target_include_directories(hexapod_teleop_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_teleop_core PUBLIC hexapod_lcmtypes hexapod_command_script

@@ -3,39 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "teleop/device_numbers.h"
+
 namespace hexapod::teleop {
+
+using internal::Clamp;
+using internal::Finite;
+
 namespace {
 
-constexpr std::array<std::string_view, kNumAxes> kAxisNames = {
-    "leftx", "lefty", "rightx", "righty", "lefttrigger", "righttrigger"};
-constexpr std::array<std::string_view, kNumButtons> kButtonNames = {"a",
-                                                                    "b",
-                                                                    "x",
-                                                                    "y",
-                                                                    "back",
-                                                                    "guide",
-                                                                    "start",
-                                                                    "leftstick",
-                                                                    "rightstick",
-                                                                    "leftshoulder",
-                                                                    "rightshoulder",
-                                                                    "dpup",
-                                                                    "dpdown",
-                                                                    "dpleft",
-                                                                    "dpright",
-                                                                    "misc1",
-                                                                    "paddle1",
-                                                                    "paddle2",
-                                                                    "paddle3",
-                                                                    "paddle4",
-                                                                    "touchpad"};
-constexpr std::array<std::string_view, kNumActions> kActionNames = {
-    "body_up",   "body_down",     "body_yaw_left",  "body_yaw_right",
-    "stride_up", "stride_down",   "foot_height_up", "foot_height_down",
-    "gait_next", "gait_previous", "stand_sit",      "estop"};
-
-double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
-double Clamp(double v, double lo, double hi) { return std::min(hi, std::max(lo, v)); }
 
 // Steps taken so far for a button held `held_s`: one at the press, then one per interval
 // after the repeat delay.
@@ -45,79 +21,6 @@ int StepsForHold(const MappingConfig& c, double held_s) {
 }
 
 }  // namespace
-
-std::string_view AxisName(int axis) {
-  return (axis >= 0 && axis < kNumAxes) ? kAxisNames[axis] : std::string_view("?");
-}
-std::string_view ButtonName(int button) {
-  return (button >= 0 && button < kNumButtons) ? kButtonNames[button] : std::string_view("?");
-}
-std::string_view ActionName(int action) {
-  return (action >= 0 && action < kNumActions) ? kActionNames[action] : std::string_view("?");
-}
-std::optional<int> AxisFromName(std::string_view name) {
-  for (int i = 0; i < kNumAxes; ++i)
-    if (kAxisNames[i] == name) return i;
-  return std::nullopt;
-}
-std::optional<int> ButtonFromName(std::string_view name) {
-  for (int i = 0; i < kNumButtons; ++i)
-    if (kButtonNames[i] == name) return i;
-  return std::nullopt;
-}
-
-std::array<int, kNumActions> MappingConfig::DefaultButtons() {
-  std::array<int, kNumActions> b{};
-  b[kActionBodyUp] = kButtonY;
-  b[kActionBodyDown] = kButtonA;
-  b[kActionBodyYawLeft] = kButtonX;
-  b[kActionBodyYawRight] = kButtonB;
-  b[kActionStrideUp] = kButtonRightShoulder;
-  b[kActionStrideDown] = kButtonLeftShoulder;
-  b[kActionFootHeightUp] = kButtonDpadUp;
-  b[kActionFootHeightDown] = kButtonDpadDown;
-  b[kActionGaitNext] = kButtonDpadRight;
-  b[kActionGaitPrevious] = kButtonDpadLeft;
-  b[kActionStandSit] = kButtonStart;
-  b[kActionEstop] = kButtonBack;
-  return b;
-}
-
-double NormalizeStickAxis(int raw) { return Clamp(raw / 32767.0, -1.0, 1.0); }
-double NormalizeTriggerAxis(int raw) { return Clamp(raw / 32767.0, 0.0, 1.0); }
-
-std::array<double, 2> RadialDeadZone(double x, double y, double threshold) {
-  if (!std::isfinite(x) || !std::isfinite(y)) return {0, 0};
-  x = Clamp(x, -1, 1);
-  y = Clamp(y, -1, 1);
-  const double r = std::hypot(x, y);
-  if (!(r > threshold)) return {0, 0};
-  // A stick's corners read up to sqrt(2): full scale is reached at r = 1 and held beyond.
-  const double magnitude = (std::min(r, 1.0) - threshold) / (1.0 - threshold);
-  return {x / r * magnitude, y / r * magnitude};
-}
-
-double TriggerDeadZone(double v, double threshold) {
-  if (!std::isfinite(v)) return 0;
-  v = Clamp(v, 0, 1);
-  if (!(v > threshold)) return 0;
-  return (v - threshold) / (1.0 - threshold);
-}
-
-GaitLimits MakeGaitLimits(const MappingConfig& c, double stride_m, double foot_height_m,
-                          std::string_view gait_name) {
-  GaitLimits g;
-  g.stride_m = stride_m;
-  g.stride_min_m = stride_m * c.stride_min_scale;
-  g.stride_max_m = stride_m * c.stride_max_scale;
-  g.foot_height_m = foot_height_m;
-  g.foot_height_min_m = foot_height_m * c.foot_height_min_scale;
-  g.foot_height_max_m = foot_height_m * c.foot_height_max_scale;
-  g.gait_index = 0;
-  for (size_t i = 0; i < kGaitNames.size(); ++i)
-    if (kGaitNames[i] == gait_name) g.gait_index = static_cast<int>(i);
-  return g;
-}
 
 MapperState InitialMapperState(const GaitLimits& limits) {
   MapperState s;
@@ -133,11 +36,6 @@ MapperState InitialMapperState(const GaitLimits& limits) {
   return s;
 }
 
-void MakeNeutral(teleop_cmd_t* c) {
-  c->walk_m[0] = c->walk_m[1] = 0;
-  c->yaw_rate = 0;
-  for (int i = 0; i < 3; ++i) c->body_velocity[i] = c->body_angular_rate[i] = 0;
-}
 
 void RampBodyRates(const MappingConfig& config, const teleop_cmd_t& target, double dt_s,
                    teleop_cmd_t* current) {
@@ -286,42 +184,6 @@ MapperState MapGamepad(const MappingConfig& config, const MapperState& previous,
     if (v == 0) v = 0;
   RampBodyRates(config, target, dt_s, &cmd);
   return s;
-}
-
-gamepad_t ToGamepadMessage(const GamepadState& pad, const std::string& device_name) {
-  gamepad_t m{};
-  m.sender = "";
-  m.device_name = pad.connected ? device_name : std::string();
-  m.connected = pad.connected;
-  m.num_axes = kNumAxes;
-  m.axes.assign(kNumAxes, 0.0f);
-  m.num_buttons = kNumButtons;
-  m.buttons.assign(kNumButtons, false);
-  if (!pad.connected) return m;
-  for (int a = 0; a < kNumAxes; ++a) {
-    const bool trigger = a == kAxisTriggerLeft || a == kAxisTriggerRight;
-    const double v = Finite(pad.axes[a]);
-    m.axes[a] = static_cast<float>(trigger ? Clamp(v, 0, 1) : Clamp(v, -1, 1));
-  }
-  for (int b = 0; b < kNumButtons; ++b) m.buttons[b] = pad.buttons[b];
-  return m;
-}
-
-bool SameRaw(const gamepad_t& a, const gamepad_t& b) {
-  return a.connected == b.connected && a.device_name == b.device_name && a.axes == b.axes &&
-         a.buttons == b.buttons;
-}
-
-bool SameContent(const teleop_cmd_t& a, const teleop_cmd_t& b) {
-  for (int i = 0; i < 2; ++i)
-    if (a.walk_m[i] != b.walk_m[i]) return false;
-  for (int i = 0; i < 3; ++i)
-    if (a.body_velocity[i] != b.body_velocity[i] ||
-        a.body_angular_rate[i] != b.body_angular_rate[i])
-      return false;
-  return a.yaw_rate == b.yaw_rate && a.gait_name == b.gait_name && a.stride_m == b.stride_m &&
-         a.foot_height_m == b.foot_height_m && a.k_max == b.k_max &&
-         a.mode_request == b.mode_request;
 }
 
 }  // namespace hexapod::teleop

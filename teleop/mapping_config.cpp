@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "robot_model/toml_reader.h"
-#include "teleop/mapping.h"
+#include "teleop/mapping_config.h"
 
 namespace hexapod::teleop {
 namespace {
@@ -28,7 +28,49 @@ void ButtonKey(TomlReader& r, const std::string& key, int* out) {
   *out = *b;
 }
 
+
+constexpr std::array<std::string_view, kNumActions> kActionNames = {
+    "body_up",   "body_down",     "body_yaw_left",  "body_yaw_right",
+    "stride_up", "stride_down",   "foot_height_up", "foot_height_down",
+    "gait_next", "gait_previous", "stand_sit",      "estop"};
+
 }  // namespace
+
+std::string_view ActionName(int action) {
+  return (action >= 0 && action < kNumActions) ? kActionNames[action] : std::string_view("?");
+}
+
+std::array<int, kNumActions> MappingConfig::DefaultButtons() {
+  std::array<int, kNumActions> b{};
+  b[kActionBodyUp] = kButtonY;
+  b[kActionBodyDown] = kButtonA;
+  b[kActionBodyYawLeft] = kButtonX;
+  b[kActionBodyYawRight] = kButtonB;
+  b[kActionStrideUp] = kButtonRightShoulder;
+  b[kActionStrideDown] = kButtonLeftShoulder;
+  b[kActionFootHeightUp] = kButtonDpadUp;
+  b[kActionFootHeightDown] = kButtonDpadDown;
+  b[kActionGaitNext] = kButtonDpadRight;
+  b[kActionGaitPrevious] = kButtonDpadLeft;
+  b[kActionStandSit] = kButtonStart;
+  b[kActionEstop] = kButtonBack;
+  return b;
+}
+
+GaitLimits MakeGaitLimits(const MappingConfig& c, double stride_m, double foot_height_m,
+                          std::string_view gait_name) {
+  GaitLimits g;
+  g.stride_m = stride_m;
+  g.stride_min_m = stride_m * c.stride_min_scale;
+  g.stride_max_m = stride_m * c.stride_max_scale;
+  g.foot_height_m = foot_height_m;
+  g.foot_height_min_m = foot_height_m * c.foot_height_min_scale;
+  g.foot_height_max_m = foot_height_m * c.foot_height_max_scale;
+  g.gait_index = 0;
+  for (size_t i = 0; i < kGaitNames.size(); ++i)
+    if (kGaitNames[i] == gait_name) g.gait_index = static_cast<int>(i);
+  return g;
+}
 
 MappingConfig ParseMappingConfig(std::string_view toml_text, std::string_view source) {
   const TomlDocument doc = TomlDocument::Parse(toml_text, source);

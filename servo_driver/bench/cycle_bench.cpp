@@ -16,7 +16,7 @@
 
 #include "servo_driver/control_table.h"
 #include "servo_driver/driver.h"
-#include "servo_driver/emulator/emulator_bus.h"
+#include "servo_driver/emulator/in_memory_bus.h"
 #include "servo_driver/emulator/pty_emulator.h"
 #include "servo_driver/serial_bus.h"
 
@@ -76,7 +76,7 @@ void PrintBudget() {
 // the driver's own cost, with nothing but a map lookup behind the bus.
 class ReplayBus : public ServoBus {
  public:
-  explicit ReplayBus(emu::EmulatorBus* live) : live_(live) {}
+  explicit ReplayBus(emu::InMemoryBus* live) : live_(live) {}
   bool Open(std::string* e) override { return live_->Open(e); }
   void Close() override {}
   bool IsOpen() const override { return true; }
@@ -104,7 +104,7 @@ class ReplayBus : public ServoBus {
   void StartReplay() { replay_ = true; }
 
  private:
-  emu::EmulatorBus* live_;
+  emu::InMemoryBus* live_;
   bool replay_ = false;
   std::map<std::string, dxl::Bytes> replies_;
 };
@@ -113,8 +113,8 @@ class ReplayBus : public ServoBus {
 // parsing and checking, slow reads every tenth cycle) against recorded replies.
 void BM_DriverCycleAlone(benchmark::State& state) {
   int64_t now = 0;
-  emu::EmulatedBus servos(Cal().Ids(), emu::ServoModel{}, now);
-  emu::EmulatorBus live(&servos, &now, 0);
+  emu::EmulatedServos servos(Cal().Ids(), emu::ServoModel{}, now);
+  emu::InMemoryBus live(&servos, &now, 0);
   ReplayBus bus(&live);
   ServoDriver driver(Robot(), Cal(), DriverConfig{}, bus, BusTiming{});
   JointCommand cmd;
@@ -143,8 +143,8 @@ BENCHMARK(BM_DriverCycleAlone);
 // The same cycle with the emulated servos answering in memory (their dynamics included).
 void BM_DriverCycle(benchmark::State& state) {
   int64_t now = 0;
-  emu::EmulatedBus servos(Cal().Ids(), emu::ServoModel{}, now);
-  emu::EmulatorBus bus(&servos, &now, 0);
+  emu::EmulatedServos servos(Cal().Ids(), emu::ServoModel{}, now);
+  emu::InMemoryBus bus(&servos, &now, 0);
   ServoDriver driver(Robot(), Cal(), DriverConfig{}, bus, BusTiming{});
   JointCommand cmd;
   for (int j = 0; j < kNumJoints; ++j) cmd.position[j] = Robot().home_rad[j % 3];
@@ -171,7 +171,7 @@ BENCHMARK(BM_DriverCycle);
 // The emulated servos alone answering one cycle's packets (to subtract from the above).
 void BM_EmulatorAnswersOneCycle(benchmark::State& state) {
   int64_t now = 0;
-  emu::EmulatedBus servos(Cal().Ids(), emu::ServoModel{}, now);
+  emu::EmulatedServos servos(Cal().Ids(), emu::ServoModel{}, now);
   const std::vector<uint8_t> ids = Cal().Ids();
   std::vector<dxl::SyncWriteEntry> goals;
   for (uint8_t id : ids) goals.push_back({id, dxl::EncodeValue(2100, 4)});
@@ -192,7 +192,7 @@ void BM_DriverCycleOverPty(benchmark::State& state) {
   const std::string link =
       (std::filesystem::temp_directory_path() / ("servo_bench_" + std::to_string(::getpid())))
           .string();
-  emu::PtyEmulator emulator(emu::EmulatedBus(Cal().Ids(), emu::ServoModel{}, emu::MonotonicUs()),
+  emu::PtyEmulator emulator(emu::EmulatedServos(Cal().Ids(), emu::ServoModel{}, emu::MonotonicUs()),
                             link);
   std::string error;
   if (!emulator.Start(&error)) {

@@ -91,7 +91,7 @@ int Main(int argc, char** argv) {
   for (uint8_t id : ids) {
     initial.push_back(std::clamp(start_ticks + spread * ((id % 5) - 2), 0, 4095));
   }
-  EmulatedBus bus(ids, model, MonotonicUs(), initial);
+  EmulatedServos bus(ids, model, MonotonicUs(), initial);
   for (int id : silent) {
     if (Faults* f = bus.FaultsOf(static_cast<uint8_t>(id))) f->silent = true;
   }

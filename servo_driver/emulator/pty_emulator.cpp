@@ -21,7 +21,7 @@ int64_t MonotonicUs() {
   return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
 }
 
-PtyEmulator::PtyEmulator(EmulatedBus bus, std::string link_path, std::string control_path,
+PtyEmulator::PtyEmulator(EmulatedServos bus, std::string link_path, std::string control_path,
                          std::string state_path)
     : bus_(std::move(bus)),
       link_path_(std::move(link_path)),

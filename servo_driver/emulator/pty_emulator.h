@@ -21,7 +21,7 @@
 #include <mutex>
 #include <string>
 
-#include "servo_driver/emulator/emulated_bus.h"
+#include "servo_driver/emulator/emulated_servos.h"
 
 namespace hexapod::servo::emu {
 
@@ -30,7 +30,7 @@ class PtyEmulator {
   /// `link_path` ("" for none) becomes a symlink to the current slave; `control_path`
   /// ("" for none) a FIFO read for commands; `state_path` ("" for none) gets DumpJson()
   /// every 0.1 s (written to a temporary file and renamed).
-  PtyEmulator(EmulatedBus bus, std::string link_path, std::string control_path = "",
+  PtyEmulator(EmulatedServos bus, std::string link_path, std::string control_path = "",
               std::string state_path = "");
   ~PtyEmulator();
   PtyEmulator(const PtyEmulator&) = delete;
@@ -56,7 +56,7 @@ class PtyEmulator {
   void WriteState();
 
   mutable std::mutex mu_;
-  EmulatedBus bus_;
+  EmulatedServos bus_;
   std::string link_path_, control_path_, state_path_;
   int master_ = -1;
   int slave_ = -1;  // kept open so the master never sees a hang-up between driver opens

@@ -1,4 +1,4 @@
-// Tests servo_driver/driver.cpp against the emulated servos in memory (EmulatorBus):
+// Tests servo_driver/driver.cpp against the emulated servos in memory (InMemoryBus):
 // start-up, bumpless takeover, the cycle, and each safety rule. Deterministic: the test
 // owns the clock, and the bus advances it by the wire time of every byte at 1 Mbps.
 
@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "servo_driver/control_table.h"
-#include "servo_driver/emulator/emulator_bus.h"
+#include "servo_driver/emulator/in_memory_bus.h"
 
 namespace hexapod::servo {
 namespace {
@@ -46,8 +46,8 @@ class DriverTest : public ::testing::Test {
       : config_(config), cal_(std::move(cal)) {}
 
   void SetUp() override {
-    emu_ = std::make_unique<emu::EmulatedBus>(Cal().Ids(), emu::ServoModel{}, now_, StartTicks());
-    bus_ = std::make_unique<emu::EmulatorBus>(emu_.get(), &now_, 1000000);
+    emu_ = std::make_unique<emu::EmulatedServos>(Cal().Ids(), emu::ServoModel{}, now_, StartTicks());
+    bus_ = std::make_unique<emu::InMemoryBus>(emu_.get(), &now_, 1000000);
     BusTiming timing;
     timing.margin_us = 2000;
     driver_ = std::make_unique<ServoDriver>(Robot(), cal_, config_, *bus_, timing);
@@ -90,8 +90,8 @@ class DriverTest : public ::testing::Test {
   int64_t now_ = 0;
   int64_t next_ = 0;
   int64_t tick_ = 0;
-  std::unique_ptr<emu::EmulatedBus> emu_;
-  std::unique_ptr<emu::EmulatorBus> bus_;
+  std::unique_ptr<emu::EmulatedServos> emu_;
+  std::unique_ptr<emu::InMemoryBus> bus_;
   std::unique_ptr<ServoDriver> driver_;
   std::vector<std::string> events_;
 };
@@ -259,8 +259,8 @@ TEST_F(DriverNarrowCalibrationTest, ACommandWithinTheDescriptionButBeyondTheCali
 
 RC_GTEST_PROP(DriverProperty, GoalsStayInsideTheLimitsWhateverIsCommanded, ()) {
   int64_t now = 0;
-  emu::EmulatedBus servos(Cal().Ids(), emu::ServoModel{}, now);
-  emu::EmulatorBus bus(&servos, &now, 1000000);
+  emu::EmulatedServos servos(Cal().Ids(), emu::ServoModel{}, now);
+  emu::InMemoryBus bus(&servos, &now, 1000000);
   ServoDriver driver(Robot(), Cal(), DriverConfig{}, bus, BusTiming{});
   const int steps = *rc::gen::inRange(1, 60);
   for (int i = 0; i < steps; ++i) {

@@ -52,7 +52,7 @@ class PtyIntegrationTest : public ::testing::Test {
     for (uint8_t id : Cal().Ids()) start.push_back(2048 + 30 * ((id % 5) - 2));
     emu::ServoModel model;
     emulator_ = std::make_unique<emu::PtyEmulator>(
-        emu::EmulatedBus(Cal().Ids(), model, emu::MonotonicUs(), start), link_);
+        emu::EmulatedServos(Cal().Ids(), model, emu::MonotonicUs(), start), link_);
     std::string error;
     ASSERT_TRUE(emulator_->Start(&error)) << error;
     thread_ = std::thread([this] { emulator_->Run(stop_); });

@@ -1,21 +1,21 @@
 #pragma once
 
-// A ServoBus that talks to an EmulatedBus in memory: the fake bus of the driver's unit
+// A ServoBus that talks to an EmulatedServos in memory: the fake bus of the driver's unit
 // tests and of the cost benchmark. Deterministic: time is the value behind `now_us`, which
 // the caller advances; optionally each transaction advances it by the wire time of its
 // bytes at `baud` (so a test sees a real bus's pace).
 
 #include <string>
 
-#include "servo_driver/emulator/emulated_bus.h"
+#include "servo_driver/emulator/emulated_servos.h"
 #include "servo_driver/servo_bus.h"
 
 namespace hexapod::servo::emu {
 
-class EmulatorBus : public ServoBus {
+class InMemoryBus : public ServoBus {
  public:
   /// `servos` and `now_us` must outlive this object.
-  EmulatorBus(EmulatedBus* servos, int64_t* now_us, int wire_baud = 0)
+  InMemoryBus(EmulatedServos* servos, int64_t* now_us, int wire_baud = 0)
       : servos_(servos), now_us_(now_us), wire_baud_(wire_baud) {}
 
   bool Open(std::string* error) override;
@@ -38,7 +38,7 @@ class EmulatorBus : public ServoBus {
   // Puts `request` on the wire and gets the servos' answer; false when the port is unplugged.
   bool Exchange(std::span<const uint8_t> request, dxl::Bytes* reply);
 
-  EmulatedBus* servos_;
+  EmulatedServos* servos_;
   int64_t* now_us_;
   int wire_baud_;
   bool open_ = false;

@@ -3,7 +3,7 @@
 // A fake DYNAMIXEL bus: N XL430-W250 servos answering Protocol 2.0 instruction packets
 // from their control table, with first-order position dynamics limited by the servo's
 // speed, the bus watchdog, and error injection. Pure: bytes in, bytes out, time passed in
-// (microseconds on any monotonic clock). The pty shell (pty_link.h) puts it on a tty.
+// (microseconds on any monotonic clock). The pty shell (pty_emulator.h) puts it on a tty.
 //
 // What is emulated (addresses of control_table.h): Ping (also broadcast), Read, Write,
 // Sync Read, Sync Write, Bulk Read, Reboot; EEPROM writes refused while torque is on
@@ -89,11 +89,11 @@ struct Faults {
   int short_replies = 0;  // the next N replies lose their last 3 bytes (-1: all)
 };
 
-class EmulatedBus {
+class EmulatedServos {
  public:
   /// Servos with `ids` (each 0..252, unique), all at `model.initial_ticks` (or the
   /// per-servo `initial_ticks` when given, same length as `ids`).
-  EmulatedBus(const std::vector<uint8_t>& ids, const ServoModel& model, int64_t now_us,
+  EmulatedServos(const std::vector<uint8_t>& ids, const ServoModel& model, int64_t now_us,
               const std::vector<int>& initial_ticks = {});
 
   /// Takes the bytes the controller sent; returns everything the servos answer, in order.

@@ -1,4 +1,4 @@
-#include "servo_driver/emulator/emulated_bus.h"
+#include "servo_driver/emulator/emulated_servos.h"
 
 #include <algorithm>
 #include <cmath>
@@ -193,7 +193,7 @@ uint8_t EmulatedServo::Write(uint16_t address, std::span<const uint8_t> data) {
   return 0;
 }
 
-EmulatedBus::EmulatedBus(const std::vector<uint8_t>& ids, const ServoModel& model, int64_t now_us,
+EmulatedServos::EmulatedServos(const std::vector<uint8_t>& ids, const ServoModel& model, int64_t now_us,
                          const std::vector<int>& initial_ticks) {
   if (!initial_ticks.empty() && initial_ticks.size() != ids.size()) {
     Demand("initial_ticks must be empty or one per id");
@@ -207,32 +207,32 @@ EmulatedBus::EmulatedBus(const std::vector<uint8_t>& ids, const ServoModel& mode
   }
 }
 
-int EmulatedBus::IndexOf(uint8_t id) const {
+int EmulatedServos::IndexOf(uint8_t id) const {
   for (size_t i = 0; i < servos_.size(); ++i) {
     if (servos_[i].id() == id) return static_cast<int>(i);
   }
   return -1;
 }
 
-EmulatedServo* EmulatedBus::Servo(uint8_t id) {
+EmulatedServo* EmulatedServos::Servo(uint8_t id) {
   const int i = IndexOf(id);
   return i < 0 ? nullptr : &servos_[i];
 }
 
-Faults* EmulatedBus::FaultsOf(uint8_t id) {
+Faults* EmulatedServos::FaultsOf(uint8_t id) {
   const int i = IndexOf(id);
   return i < 0 ? nullptr : &faults_[i];
 }
 
-void EmulatedBus::Advance(int64_t now_us) {
+void EmulatedServos::Advance(int64_t now_us) {
   for (auto& s : servos_) s.Advance(now_us);
 }
 
-bool EmulatedBus::Hears(size_t index, int64_t now_us) const {
+bool EmulatedServos::Hears(size_t index, int64_t now_us) const {
   return !faults_[index].silent && !servos_[index].Booting(now_us);
 }
 
-dxl::Bytes EmulatedBus::Receive(std::span<const uint8_t> bytes, int64_t now_us) {
+dxl::Bytes EmulatedServos::Receive(std::span<const uint8_t> bytes, int64_t now_us) {
   Advance(now_us);
   dxl::Bytes out;
   parser_.Feed(bytes);
@@ -251,7 +251,7 @@ dxl::Bytes EmulatedBus::Receive(std::span<const uint8_t> bytes, int64_t now_us) 
   return out;
 }
 
-void EmulatedBus::Reply(size_t i, uint8_t error, std::span<const uint8_t> data, int64_t,
+void EmulatedServos::Reply(size_t i, uint8_t error, std::span<const uint8_t> data, int64_t,
                         dxl::Bytes* out) {
   dxl::Bytes packet = dxl::BuildStatus(servos_[i].id(), error | servos_[i].StatusErrorBits(), data);
   Faults& f = faults_[i];
@@ -267,7 +267,7 @@ void EmulatedBus::Reply(size_t i, uint8_t error, std::span<const uint8_t> data, 
   out->insert(out->end(), packet.begin(), packet.end());
 }
 
-void EmulatedBus::Handle(const dxl::Packet& p, int64_t now_us, dxl::Bytes* out) {
+void EmulatedServos::Handle(const dxl::Packet& p, int64_t now_us, dxl::Bytes* out) {
   const bool broadcast = p.id == dxl::kBroadcastId;
   const int target = IndexOf(p.id);
   if (!broadcast && target < 0) return;  // not for us
@@ -363,7 +363,7 @@ void EmulatedBus::Handle(const dxl::Packet& p, int64_t now_us, dxl::Bytes* out) 
   }
 }
 
-std::string EmulatedBus::DumpJson() const {
+std::string EmulatedServos::DumpJson() const {
   nlohmann::json j;
   j["packets"] = packets_;
   j["crc_errors"] = crc_errors_;

@@ -1,7 +1,7 @@
-// Tests servo_driver/emulator/emulated_bus.cpp: the fake servos answer Protocol 2.0 like
+// Tests servo_driver/emulator/emulated_servos.cpp: the fake servos answer Protocol 2.0 like
 // XL430s (control table, access rules, dynamics, watchdog) and inject the faults asked for.
 
-#include "servo_driver/emulator/emulated_bus.h"
+#include "servo_driver/emulator/emulated_servos.h"
 
 #include <gtest/gtest.h>
 
@@ -32,9 +32,9 @@ std::vector<uint8_t> Ids18() {
   return ids;
 }
 
-class EmulatedBusTest : public ::testing::Test {
+class EmulatedServosTest : public ::testing::Test {
  protected:
-  EmulatedBus bus_{Ids18(), ServoModel{}, 0};
+  EmulatedServos bus_{Ids18(), ServoModel{}, 0};
   int64_t now_ = 0;
 
   std::vector<dxl::Packet> Send(const Bytes& packet, int64_t advance_us = 100) {
@@ -48,7 +48,7 @@ class EmulatedBusTest : public ::testing::Test {
   }
 };
 
-TEST_F(EmulatedBusTest, PingAnswersWithTheXl430ModelNumber) {
+TEST_F(EmulatedServosTest, PingAnswersWithTheXl430ModelNumber) {
   auto r = Send(dxl::Ping(7));
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].id, 7);
@@ -57,13 +57,13 @@ TEST_F(EmulatedBusTest, PingAnswersWithTheXl430ModelNumber) {
   EXPECT_TRUE(Send(dxl::Ping(30)).empty());
 }
 
-TEST_F(EmulatedBusTest, BroadcastPingAnswersInIdOrder) {
+TEST_F(EmulatedServosTest, BroadcastPingAnswersInIdOrder) {
   auto r = Send(dxl::Ping(dxl::kBroadcastId));
   ASSERT_EQ(r.size(), 18u);
   for (int i = 0; i < 18; ++i) EXPECT_EQ(r[i].id, i + 1);
 }
 
-TEST_F(EmulatedBusTest, GoalPositionIsTrackedAtMostAtTheServoSpeed) {
+TEST_F(EmulatedServosTest, GoalPositionIsTrackedAtMostAtTheServoSpeed) {
   ASSERT_EQ(WriteError(3, xl::kGoalPosition, 3048), 0);  // 1000 ticks away
   ASSERT_EQ(WriteError(3, xl::kTorqueEnable, 1), 0);
   // After 0.1 s at most 5.969 rad/s * 0.1 s = 95 ticks.
@@ -83,7 +83,7 @@ TEST_F(EmulatedBusTest, GoalPositionIsTrackedAtMostAtTheServoSpeed) {
   EXPECT_EQ(bus_.Servo(4)->Get(xl::kPresentPosition), 2048);
 }
 
-TEST_F(EmulatedBusTest, SyncWriteAndSyncRead) {
+TEST_F(EmulatedServosTest, SyncWriteAndSyncRead) {
   std::vector<dxl::SyncWriteEntry> entries;
   for (uint8_t id = 1; id <= 18; ++id) entries.push_back({id, dxl::EncodeValue(1000 + id, 4)});
   EXPECT_TRUE(Send(dxl::SyncWrite(xl::kGoalPosition.address, 4, entries)).empty());
@@ -103,7 +103,7 @@ TEST_F(EmulatedBusTest, SyncWriteAndSyncRead) {
   EXPECT_EQ(b[1].Data()[0], 35);
 }
 
-TEST_F(EmulatedBusTest, AccessRules) {
+TEST_F(EmulatedServosTest, AccessRules) {
   EXPECT_EQ(WriteError(1, xl::kPresentPosition, 5), dxl::error::kAccess);  // read-only
   EXPECT_EQ(WriteError(1, xl::kReturnDelayTime, 0), 0);                    // EEPROM, torque off
   ASSERT_EQ(WriteError(1, xl::kTorqueEnable, 1), 0);
@@ -117,7 +117,7 @@ TEST_F(EmulatedBusTest, AccessRules) {
   EXPECT_EQ(unknown[0].Error(), dxl::error::kInstruction);
 }
 
-TEST_F(EmulatedBusTest, HardwareErrorSetsTheAlertCutsTorqueUntilReboot) {
+TEST_F(EmulatedServosTest, HardwareErrorSetsTheAlertCutsTorqueUntilReboot) {
   ASSERT_EQ(WriteError(6, xl::kTorqueEnable, 1), 0);
   bus_.Servo(6)->InjectHardwareError(xl::hw_error::kOverheating);
   EXPECT_EQ(bus_.Servo(6)->Get(xl::kTorqueEnable), 0);
@@ -136,7 +136,7 @@ TEST_F(EmulatedBusTest, HardwareErrorSetsTheAlertCutsTorqueUntilReboot) {
   EXPECT_EQ(back[0].Data()[0], 0);
 }
 
-TEST_F(EmulatedBusTest, BusWatchdogStopsTheServoUntilCleared) {
+TEST_F(EmulatedServosTest, BusWatchdogStopsTheServoUntilCleared) {
   ASSERT_EQ(WriteError(2, xl::kTorqueEnable, 1), 0);
   ASSERT_EQ(WriteError(2, xl::kBusWatchdog, 5), 0);  // 100 ms
   ASSERT_EQ(WriteError(2, xl::kGoalPosition, 3000), 0);
@@ -155,7 +155,7 @@ TEST_F(EmulatedBusTest, BusWatchdogStopsTheServoUntilCleared) {
   EXPECT_EQ(bus_.Servo(2)->Get(xl::kBusWatchdog), 5);
 }
 
-TEST_F(EmulatedBusTest, InjectedFaults) {
+TEST_F(EmulatedServosTest, InjectedFaults) {
   bus_.FaultsOf(4)->silent = true;
   EXPECT_TRUE(Send(dxl::Ping(4)).empty());
   bus_.FaultsOf(4)->silent = false;

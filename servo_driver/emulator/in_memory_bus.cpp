@@ -1,8 +1,8 @@
-#include "servo_driver/emulator/emulator_bus.h"
+#include "servo_driver/emulator/in_memory_bus.h"
 
 namespace hexapod::servo::emu {
 
-bool EmulatorBus::Open(std::string* error) {
+bool InMemoryBus::Open(std::string* error) {
   if (unplugged_) {
     last_error_ = "emulated port unplugged";
     if (error) *error = last_error_;
@@ -13,11 +13,11 @@ bool EmulatorBus::Open(std::string* error) {
   return true;
 }
 
-void EmulatorBus::AdvanceWire(size_t bytes) {
+void InMemoryBus::AdvanceWire(size_t bytes) {
   if (wire_baud_ > 0) *now_us_ += static_cast<int64_t>(bytes * 10 * 1000000LL / wire_baud_);
 }
 
-bool EmulatorBus::Exchange(std::span<const uint8_t> request, dxl::Bytes* reply) {
+bool InMemoryBus::Exchange(std::span<const uint8_t> request, dxl::Bytes* reply) {
   if (!open_ || unplugged_) {
     open_ = false;
     last_error_ = "emulated port unplugged";
@@ -30,12 +30,12 @@ bool EmulatorBus::Exchange(std::span<const uint8_t> request, dxl::Bytes* reply) 
   return true;
 }
 
-IoStatus EmulatorBus::Send(std::span<const uint8_t> request) {
+IoStatus InMemoryBus::Send(std::span<const uint8_t> request) {
   dxl::Bytes reply;
   return Exchange(request, &reply) ? IoStatus::kOk : IoStatus::kPortLost;
 }
 
-IoStatus EmulatorBus::Transact(std::span<const uint8_t> request, int64_t timeout_us,
+IoStatus InMemoryBus::Transact(std::span<const uint8_t> request, int64_t timeout_us,
                                const ByteSink& sink) {
   dxl::Bytes reply;
   if (!Exchange(request, &reply)) return IoStatus::kPortLost;
