@@ -6,7 +6,7 @@
 namespace hexapod::gait {
 namespace {
 
-double MaxJointDifference(const JointArray& a, const JointArray& b) {
+double MaxJointDifference(const LegJointArray& a, const LegJointArray& b) {
   double m = 0;
   for (int i = 0; i < kNumLegs; ++i) m = std::max(m, (a[i] - b[i]).cwiseAbs().maxCoeff());
   return m;
@@ -133,8 +133,8 @@ MotionCommand Controller::MotionOf(const TeleopInput& m) {
   return c;
 }
 
-void Controller::Start(const JointArray& q) {
-  JointArray home;
+void Controller::Start(const LegJointArray& q) {
+  LegJointArray home;
   for (int i = 0; i < kNumLegs; ++i)
     home[i] = JointVector(robot_.home_rad[0], robot_.home_rad[1], robot_.home_rad[2]);
   const bool standing = MaxJointDifference(q, home) <= config_.standing_tolerance_rad;
@@ -171,7 +171,7 @@ JointTargets Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
     if (have_state_) {
       Start(measured_);
     } else if (tick - first_tick_ >= config_.startup_window_ticks) {
-      JointArray rest;
+      LegJointArray rest;
       for (auto& q : rest)
         q = JointVector(robot_.rest_rad[0], robot_.rest_rad[1], robot_.rest_rad[2]);
       Start(rest);
@@ -251,7 +251,7 @@ void Controller::StepCore(int64_t tick) {
 
 void Controller::GuardOutput(JointTargets* out) {
   // Last line of defence: finite, within the limits, within the servo's one-tick travel.
-  const JointArray& q = (started_ && !estop_) ? core_.joints() : last_cmd_;
+  const LegJointArray& q = (started_ && !estop_) ? core_.joints() : last_cmd_;
   for (int i = 0; i < kNumLegs; ++i) {
     const LegKinematics& leg = core_.kinematics().leg(i);
     for (int j = 0; j < 3; ++j) {

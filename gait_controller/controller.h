@@ -66,7 +66,7 @@ class Controller {
   int64_t reject_total() const;
 
  private:
-  void Start(const JointArray& q);
+  void Start(const LegJointArray& q);
   static MotionCommand MotionOf(const TeleopInput& m);
   void ReleaseLock();
   void UpdateLockAndDeadman(int64_t tick);
@@ -103,10 +103,10 @@ class Controller {
   // Measured joints: the latest from any source (start-up, e-stop resume), and per source
   // for touch-down confirmation, which prefers the hardware when both run (twin).
   bool have_state_ = false;
-  JointArray measured_{};
+  LegJointArray measured_{};
   int64_t state_seen_tick_ = -1;
   struct SourceState {
-    JointArray q{};
+    LegJointArray q{};
     int64_t seen_tick = -1;  // controller tick at which it arrived (-1: never)
     SequenceTracker seq;
     bool FreshAt(int64_t tick) const { return seen_tick >= 0 && tick - seen_tick <= 2; }
@@ -114,7 +114,7 @@ class Controller {
   SourceState hw_, sim_;
   SequenceTracker imu_seq_;
 
-  JointArray last_cmd_{};
+  LegJointArray last_cmd_{};
   std::map<std::string, int64_t> rejects_;
 };
 

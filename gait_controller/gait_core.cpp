@@ -54,7 +54,7 @@ GaitCore::GaitCore(const RobotDescription& robot, const GaitCoreConfig& config)
   Reset(model_.rest_q, Mode::kResting);
 }
 
-void GaitCore::Reset(const JointArray& q, Mode mode) {
+void GaitCore::Reset(const LegJointArray& q, Mode mode) {
   for (int i = 0; i < kNumLegs; ++i) {
     s_.q[i] = q[i];
     if (!s_.q[i].allFinite()) {

@@ -47,7 +47,7 @@ struct GaitModel {
   GaitCoreConfig config;
   double dt;  // s, one tick
   FootArray home_feet{}, rest_feet{};
-  JointArray rest_q{};
+  LegJointArray rest_q{};
 };
 
 namespace internal {
@@ -77,7 +77,7 @@ struct GaitState {
   using Swing = internal::Swing;
   using Action = internal::Action;
   Mode mode = Mode::kResting;
-  JointArray q{};
+  LegJointArray q{};
   FootArray anchor{}, target{}, increment{};
   std::array<double, kNumLegs> height{};
   std::array<bool, kNumLegs> lifted{};
@@ -91,7 +91,7 @@ struct GaitState {
   bool joint_ramp = false;  // this tick the joints were set directly (no IK)
 
   bool have_measured = false;
-  JointArray measured{};
+  LegJointArray measured{};
   bool awaiting_touchdown = false;
   int touchdown_waited = 0;  // ticks waited at the end of the current swing
   int64_t touchdown_wait_count = 0, touchdown_timeout_count = 0;
@@ -117,7 +117,7 @@ class GaitCore {
 
   /// (Re)starts from joint angles q (clamped to the limits, non-finite -> mid-range), in
   /// `mode` (kResting or kStanding), feet on the ground where FK(q) puts them, body neutral.
-  void Reset(const JointArray& q, Mode mode = Mode::kResting);
+  void Reset(const LegJointArray& q, Mode mode = Mode::kResting);
 
   /// Level requests: stand up from resting, sit down from standing. Otherwise ignored.
   void RequestStand();
@@ -128,14 +128,14 @@ class GaitCore {
 
   /// The measured joint angles for the next Step (touch-down confirmation), or nullptr when
   /// there is no fresh measurement. The pointer is not kept.
-  void SetMeasured(const JointArray* q);
+  void SetMeasured(const LegJointArray* q);
 
   /// One control tick.
   void Step(const MotionCommand& command);
 
   // --- State after the last Step (or Reset). ---
   Mode mode() const { return s_.mode; }
-  const JointArray& joints() const { return s_.q; }
+  const LegJointArray& joints() const { return s_.q; }
   const FootArray& targets() const { return s_.target; }
   /// FK of the current joint angles (computed on demand).
   Eigen::Vector3d Foot(int leg) const { return model_.kin.leg(leg).FootPosition(s_.q[leg]); }

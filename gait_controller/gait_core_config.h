@@ -14,7 +14,7 @@
 
 namespace hexapod::gait {
 
-using JointArray = std::array<JointVector, kNumLegs>;     // radians, per leg [hip, knee, ankle]
+using LegJointArray = std::array<JointVector, kNumLegs>;  // radians, per leg [hip, knee, ankle]
 using FootArray = std::array<Eigen::Vector3d, kNumLegs>;  // metres, centre frame
 inline FootArray ZeroFeet() {
   FootArray f;

@@ -9,13 +9,13 @@
 #include "gait_controller/gait_core.h"
 
 namespace hexapod::gait {
-void GaitCore::SetMeasured(const JointArray* q) {
+void GaitCore::SetMeasured(const LegJointArray* q) {
   s_.have_measured = q != nullptr;
   if (q) s_.measured = *q;
 }
 
 std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
-                                               const JointArray& measured,
+                                               const LegJointArray& measured,
                                                const std::array<bool, kNumLegs>& stance) {
   FootArray feet;
   int n = 0;

@@ -17,6 +17,6 @@ namespace hexapod::gait {
 /// cancels out, since both sides come from the same encoders. NaN everywhere when fewer than
 /// three stance feet span a plane.
 std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
-                                               const JointArray& measured,
+                                               const LegJointArray& measured,
                                                const std::array<bool, kNumLegs>& stance);
 }  // namespace hexapod::gait

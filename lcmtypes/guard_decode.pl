@@ -13,7 +13,7 @@
 #            C strings: one with a NUL inside would not encode back to the same bytes);
 #   arrays:  0 <= count <= bytes left (every element of our types takes at least one byte).
 # It fails when a header has a length or count site it does not recognise, so a new lcm-gen
-# cannot silently reopen the hole. lcmtypes/test/decode_guard_test.cpp checks the result.
+# cannot silently reopen the hole. tests/decode_guard_test.cpp checks the result.
 use strict;
 use warnings;
 use File::Find;

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "robot_model/description.h"
+#include "robot_model/joint_command.h"
 #include "servo_driver/bus_client.h"
 #include "servo_driver/calibration.h"
 #include "servo_driver/servo_bus.h"
@@ -62,13 +63,6 @@ struct DriverConfig {
 /// Parses "hold" / "torque_off" (and "report" for FaultAction); throws std::invalid_argument.
 TimeoutAction ParseTimeoutAction(const std::string& text);
 FaultAction ParseFaultAction(const std::string& text);
-
-struct JointCommand {
-  int64_t tick = 0;
-  int64_t utime = 0;
-  std::array<double, kNumJoints> position{};  // radians
-  bool torque_enable = true;                  // false: e-stop
-};
 
 struct JointFeedback {
   int64_t cmd_tick = -1;                      // tick of the last command written, -1 when none

@@ -114,7 +114,7 @@ struct OdeModel::Impl {
 
   void AddGeom(dGeomID g, GeomRole role, int leg) { geoms.push_back({g, role, leg}); }
 
-  void Place(const Pose& body_pose, const JointArray& q) {
+  void Place(const Pose& body_pose, const PerJoint& q) {
     Eigen::Isometry3d world_from_c = Eigen::Isometry3d::Identity();
     world_from_c.linear() = body_pose.orientation.normalized().toRotationMatrix();
     world_from_c.translation() = body_pose.position;
@@ -128,7 +128,7 @@ struct OdeModel::Impl {
 };
 
 OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const Pose& body_pose,
-                   const JointArray& q)
+                   const PerJoint& q)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.robot = robot;
@@ -232,7 +232,7 @@ OdeModel::~OdeModel() {
   dCloseODE();
 }
 
-void OdeModel::Teleport(const Pose& body_pose, const JointArray& q) { impl_->Place(body_pose, q); }
+void OdeModel::Teleport(const Pose& body_pose, const PerJoint& q) { impl_->Place(body_pose, q); }
 
 void OdeModel::SetBodyFixed(bool fixed) {
   if (fixed) {
@@ -347,7 +347,7 @@ Pose OdeModel::LinkPose(int leg, int link) const {
   return p;
 }
 
-double StandingHeight(const RobotDescription& robot, const JointArray& q) {
+double StandingHeight(const RobotDescription& robot, const PerJoint& q) {
   double height = robot.body_thickness_m / 2;  // the plate's underside on the ground
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const JointVector ql(q[JointIndex(leg, 0)], q[JointIndex(leg, 1)], q[JointIndex(leg, 2)]);
@@ -365,8 +365,8 @@ double StandingHeight(const RobotDescription& robot, const JointArray& q) {
   return height;
 }
 
-JointArray UniformPose(const std::array<double, 3>& leg_q) {
-  JointArray q{};
+PerJoint UniformPose(const std::array<double, 3>& leg_q) {
+  PerJoint q{};
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (int j = 0; j < 3; ++j) q[JointIndex(leg, j)] = leg_q[j];
   return q;

@@ -34,12 +34,12 @@
 #include <vector>
 
 #include "robot_model/description.h"
+#include "robot_model/joint_command.h"
 #include "robot_model/kinematics.h"
 #include "sim_ode/sim_config.h"
 
 namespace hexapod::sim {
 
-using JointArray = std::array<double, kNumJoints>;  // radians (or rad/s, N m), leg 1..6 x 3
 
 /// A rigid pose in the world: position (m) and orientation (unit quaternion, body to world).
 struct Pose {
@@ -76,13 +76,13 @@ class OdeModel {
  public:
   /// Builds the robot with its body at `body_pose` (world) and joints at `q`.
   OdeModel(const RobotDescription& robot, const SimConfig& config, const Pose& body_pose,
-           const JointArray& q);
+           const PerJoint& q);
   ~OdeModel();
   OdeModel(const OdeModel&) = delete;
   OdeModel& operator=(const OdeModel&) = delete;
 
   /// Moves every body to the pose given by `body_pose` and `q`, at rest (zero velocities).
-  void Teleport(const Pose& body_pose, const JointArray& q);
+  void Teleport(const Pose& body_pose, const PerJoint& q);
   /// Fixes the body in space (ODE kinematic body) or releases it. For tests.
   void SetBodyFixed(bool fixed);
 
@@ -123,9 +123,9 @@ class OdeModel {
 /// level body touches the ground: the lowest of its geoms (feet, link capsules, the body
 /// plate) rests on the ground. Standing, that is the feet; resting, the plate or the coxa
 /// brackets under it.
-double StandingHeight(const RobotDescription& robot, const JointArray& q);
+double StandingHeight(const RobotDescription& robot, const PerJoint& q);
 
 /// The same joint angles for every leg: [hip, knee, ankle] repeated six times.
-JointArray UniformPose(const std::array<double, 3>& leg_q);
+PerJoint UniformPose(const std::array<double, 3>& leg_q);
 
 }  // namespace hexapod::sim

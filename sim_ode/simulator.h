@@ -31,13 +31,6 @@ enum class StartPose { kHome, kRest };
 /// Parses "home" or "rest"; throws ConfigError otherwise.
 StartPose ParseStartPose(const std::string& name);
 
-/// A joint command as received (from HEXAPOD_JOINT_CMD).
-struct JointCommand {
-  int64_t tick = -1;          // the controller's tick
-  JointArray position{};      // radians
-  bool torque_enable = true;  // false: servos go limp (holding friction only)
-};
-
 enum class CommandResult {
   kApplied,         // every goal within the limits
   kAppliedClamped,  // applied, some goals clamped onto the limits (by at most 1e-9 rad)
@@ -47,9 +40,9 @@ enum class CommandResult {
 };
 
 struct JointReading {
-  JointArray position{};  // rad: the servo's encoder (4096 ticks/rev) plus configured noise
-  JointArray velocity{};  // rad/s
-  JointArray effort{};    // N m, torque the servo applies about its axis
+  PerJoint position{};  // rad: the servo's encoder (4096 ticks/rev) plus configured noise
+  PerJoint velocity{};  // rad/s
+  PerJoint effort{};    // N m, torque the servo applies about its axis
 };
 
 struct ImuReading {
@@ -134,8 +127,8 @@ class Simulator {
   int steps_per_period() const { return steps_per_period_; }
   const CommandCounters& counters() const { return counters_; }
   const Statistics& statistics() const { return stats_; }
-  const JointArray& goals() const { return goal_; }
-  const JointArray& start_pose() const { return start_q_; }
+  const PerJoint& goals() const { return goal_; }
+  const PerJoint& start_pose() const { return start_q_; }
 
   /// The ODE model, for tests (e.g. holding the body fixed).
   OdeModel& model() { return *model_; }
@@ -151,8 +144,8 @@ class Simulator {
   double period_s_ = 0;
   int steps_per_period_ = 1;
   int gps_every_ticks_ = 1;
-  JointArray start_q_{};
-  JointArray goal_{};
+  PerJoint start_q_{};
+  PerJoint goal_{};
   bool torque_enable_ = true;
   int64_t tick_ = 0;
   int64_t cmd_tick_ = -1;

@@ -88,6 +88,10 @@ int Main(int argc, char** argv) {
                            "utime, source SIM) instead of the wall clock");
   auto* ld = app.add_flag("--list-devices", list_devices, "list the joysticks SDL sees and exit");
   app.add_flag("--quiet", quiet, "no log lines about mode requests");
+  double report_s = 0;
+  app.add_option("--report", report_s,
+                 "with --script: print t=<script time> on stdout every S seconds of it")
+      ->check(hexapod::bus::FiniteRange(0.0, 3600.0));
   app.add_flag("--realtime", realtime,
                "run under SCHED_FIFO (priority 10) when permitted, so a loaded computer does not "
                "delay the heartbeat; a warning (and normal scheduling) otherwise");
@@ -133,6 +137,7 @@ int Main(int argc, char** argv) {
   ctx.period_s = 1.0 / rate_hz;
   ctx.min_interval_s = 1.0 / max_rate_hz;
   ctx.quiet = quiet;
+  ctx.report_period_s = report_s;
 
   if (list_devices) {
     SdlGamepads pads(DeviceSelector{}, controller_db, [](const std::string&) {});

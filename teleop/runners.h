@@ -42,6 +42,7 @@ struct RunContext {
   double period_s = 0.02;       // the fixed publish rate
   double min_interval_s = 0.005;  // the cap on publishing on change
   bool quiet = false;
+  double report_period_s = 0;   // script mode: print "t=<script time>" this often (0: never)
   std::function<bool()> stop;   // SIGINT, SIGTERM or SIGHUP seen
   std::function<void(const std::string&)> log;
 };

@@ -4,7 +4,7 @@
 // published once when its time comes (none skipped, even when two fall between two
 // wake-ups), the step in force is repeated at the fixed rate (the controller's deadman
 // heartbeat), and a step at the end time itself is still sent. Pure: times are arguments, in
-// seconds from the first message; the runner (teleop/script_runner.h) owns the clock.
+// seconds from the first message; the runner (teleop/runners.h) owns the clock.
 
 #include <vector>
 

@@ -20,9 +20,10 @@ if(NOT HEXAPOD_SANITIZE)  # its children cap their address space, which ASan can
 endif()
 hexapod_add_test(NAME udpm_loopback_test SOURCES udpm_loopback_test.cpp LIBS hexapod_bus NETNS)
 hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh TIMEOUT 300)
+hexapod_add_script_test(NAME tree_hygiene_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_hygiene_test.sh TIMEOUT 60)
 hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
 
-# End to end: the real processes under hexapod-launch (issue 9).
+# End to end: the real processes under hexapod-launch 
 foreach(t mission restart stop swap)
   hexapod_add_script_test(NAME e2e_${t}_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}_test.sh TIMEOUT 180)
 endforeach()

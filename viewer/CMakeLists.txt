@@ -17,14 +17,9 @@ add_executable(hexapod-view main.cpp viewer_app.cpp viewer_lcm.cpp renderer.cpp 
 target_link_libraries(hexapod-view PRIVATE hexapod_viewer_core hexapod_viewer_image hexapod_bus
   CLI11::CLI11 SDL2::SDL2 PkgConfig::SDL2_TTF OpenGL::GL OpenGL::GLU)
 
-# Puts the robot into a preview pose through HEXAPOD_JOINT_CMD (for make_pictures.sh).
+# Puts the robot into a preview pose through HEXAPOD_JOINT_CMD (a documentation tool).
 add_executable(hexapod-pose-cmd pose_cmd_main.cpp)
 target_link_libraries(hexapod-pose-cmd PRIVATE hexapod_viewer_core hexapod_bus CLI11::CLI11)
-
-# Plays a command script on HEXAPOD_TELEOP on the simulator's clock (for make_pictures.sh --sim,
-# until hexapod-teleop --script --sim-clock is on main).
-add_executable(hexapod-teleop-play teleop_play_main.cpp)
-target_link_libraries(hexapod-teleop-play PRIVATE hexapod_command_script hexapod_bus CLI11::CLI11)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME viewer_state_test SOURCES test/viewer_state_test.cpp LIBS hexapod_viewer_core)
@@ -42,5 +37,4 @@ if(HEXAPOD_BUILD_TESTS)
     LIBS hexapod_viewer_core hexapod_bus NETNS TIMEOUT 60)
   add_dependencies(pose_cmd_test hexapod-pose-cmd)
   # The player drives the real controller and simulator (lockstep) into a tilt.
-  hexapod_add_script_test(NAME teleop_play_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/teleop_play_test.sh TIMEOUT 180)
 endif()

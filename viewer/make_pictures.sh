@@ -4,7 +4,7 @@
 #   viewer/make_pictures.sh --sim       from the ODE simulator driven by the gait controller:
 #                                       hexapod-sim --lockstep --speed 1 --start rest,
 #                                       hexapod-gait --lockstep, and a command script played on
-#                                       HEXAPOD_TELEOP (hexapod-teleop-play, sim clock) that
+#                                       HEXAPOD_TELEOP (hexapod-teleop --sim-clock) that
 #                                       stands the robot up, puts the body into each pose of
 #                                       Figs. 5-7 (Eq. 3 body rates) and walks (pair gait)
 #   viewer/make_pictures.sh --preview   from the kinematics alone (hexapod-view --preview), no bus
@@ -15,8 +15,8 @@
 #   --settle S       (--sim) seconds the viewer listens before each picture (default 1.5)
 #   --hold S         (--sim) sim seconds each pose is held for its picture (default 8)
 #
-# --sim writes the script it played (pictures_script.txt) and the pose report of every
-# picture (pictures_sim.log: controller body offset and simulator ground truth) into --out.
+# --sim writes the script it played (pictures_script.txt) and when each picture was taken
+# (pictures_sim.log, script time) into --out.
 #
 # Everything that opens the bus runs inside tools/netns-run (a private network namespace), so
 # the simulator's traffic never reaches a real network or robot. Without $DISPLAY the viewer
@@ -109,7 +109,7 @@ if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   exec "$root/tools/netns-run" "$0" --sim --bin "$bin" --out "$out" --settle "$settle" \
     --hold "$hold"
 fi
-for exe in hexapod-sim hexapod-gait hexapod-teleop-play; do
+for exe in hexapod-sim hexapod-gait hexapod-teleop; do
   [ -x "$bin/$exe" ] || { echo "make_pictures.sh: $bin/$exe not built" >&2; exit 2; }
 done
 
@@ -137,7 +137,7 @@ negate() {  # "z=0.015 yaw=-0.1" -> "z=-0.015 yaw=0.1"
 script="$out/pictures_script.txt"
 declare -A shot_from shot_until
 {
-  echo "# Played by make_pictures.sh --sim with hexapod-teleop-play (sim clock). Generated."
+  echo "# Played by make_pictures.sh --sim with hexapod-teleop --sim-clock. Generated."
   echo "0.0 stand                          # from rest: raise the body, re-place the feet"
   t=8  # stand-up takes about 4 s
   for p in "${pictures[@]}"; do
@@ -178,34 +178,24 @@ trap cleanup EXIT
 "$bin/hexapod-gait" --lockstep &
 pids+=($!)
 sleep 1
-# The driver: hexapod-teleop plays the script on the simulator's clock (issue 6); the player,
-# started first, only watches (--monitor) and reports the script time and the pose. Without a
-# built hexapod-teleop the player publishes the script itself.
-if [ -x "$bin/hexapod-teleop" ]; then
-  "$bin/hexapod-teleop-play" "$script" --monitor --report 0.5 >"$play_log" &
-  play_pid=$!
-  pids+=($play_pid)
-  "$bin/hexapod-teleop" --script "$script" --sim-clock --sender pictures --quiet &
-  pids+=($!)
-  echo "make_pictures.sh: driving with hexapod-teleop --script $script --sim-clock" >&2
-else
-  "$bin/hexapod-teleop-play" "$script" --report 0.5 >"$play_log" &
-  play_pid=$!
-  pids+=($play_pid)
-  echo "make_pictures.sh: no hexapod-teleop built; hexapod-teleop-play publishes the script" >&2
-fi
-sleep 1  # all three listen before the simulator's first state: script time 0 is its tick 0
+# The driver: hexapod-teleop plays the script on the simulator's clock and reports the
+# script time (--report) for the screenshots below.
+"$bin/hexapod-teleop" --script "$script" --sim-clock --sender pictures --quiet --report 0.5 \
+  >"$play_log" &
+play_pid=$!
+pids+=($play_pid)
+sleep 1  # both listen before the simulator's first state: script time 0 is its tick 0
 "$bin/hexapod-sim" --lockstep --speed 1 --start rest --quiet &
 pids+=($!)
 
-sim_t() {  # the latest script time the player has reported
-  tail -n 1 "$play_log" 2>/dev/null | sed -n 's/^t=\([0-9.]*\) .*/\1/p'
+sim_t() {  # the latest script time the teleop has reported
+  tail -n 1 "$play_log" 2>/dev/null | sed -n 's/^t=\([0-9.]*\)$/\1/p'
 }
 wait_for() {  # wait until the script time reaches $1
   while :; do
     local now; now=$(sim_t)
     if [ -n "$now" ] && awk "BEGIN { exit !($now >= $1) }"; then return; fi
-    kill -0 "$play_pid" 2>/dev/null || { echo "make_pictures.sh: the player stopped" >&2; exit 1; }
+    kill -0 "$play_pid" 2>/dev/null || { echo "make_pictures.sh: the teleop stopped" >&2; exit 1; }
     sleep 0.2
   done
 }
@@ -217,8 +207,8 @@ for p in "${pictures[@]}"; do
   [ "$name" = walking ] && ghost=()
   shoot "$name" "$v" "$size" "$overlay" --after "$settle" "${ghost[@]}"
   now=$(sim_t)
-  { echo "$name: shot between t=${shot_from[$name]} and t=$now (pose held until ${shot_until[$name]})"
-    tail -n 1 "$play_log"; } | tee -a "$log"
+  echo "$name: shot between t=${shot_from[$name]} and t=$now (pose held until ${shot_until[$name]})" |
+    tee -a "$log"
   if awk "BEGIN { exit !($now > ${shot_until[$name]}) }"; then
     echo "make_pictures.sh: $name took longer than the hold; give a larger --hold" >&2
     exit 1

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       cfg.ik_mode = mode;
       if (variant == 2) cfg.ik.max_joint_step_rad = 1e9;
       GaitCore g(robot, cfg);
-      JointArray home;
+      LegJointArray home;
       for (auto& q : home) q = JointVector(robot.home_rad[0], robot.home_rad[1], robot.home_rad[2]);
       g.Reset(home, Mode::kStanding);
       const int64_t per_cycle = g.table().num_phases() * (cfg.gait.k_max + 1);

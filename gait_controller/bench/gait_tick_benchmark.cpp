@@ -31,8 +31,8 @@ const RobotDescription& Robot() {
   return d;
 }
 
-JointArray Home() {
-  JointArray a;
+LegJointArray Home() {
+  LegJointArray a;
   for (auto& q : a) q = JointVector(Robot().home_rad[0], Robot().home_rad[1], Robot().home_rad[2]);
   return a;
 }
@@ -42,7 +42,7 @@ JointArray Home() {
 struct OwnTick {
   RobotKinematics kin{Robot()};
   DiffIkParams params;
-  JointArray q = Home();
+  LegJointArray q = Home();
   FootArray target;
   Eigen::Isometry3d body_inv, body_fwd;
   int n = 0;

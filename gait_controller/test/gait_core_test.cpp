@@ -1,5 +1,5 @@
 // Tests gait_controller/gait_core.cpp: the gaits, body manipulation, stops and the stand-up
-// and sit-down sequences, as properties over random commands (issue 3's done-when list).
+// and sit-down sequences, as properties over random commands.
 
 #include "gait_controller/gait_core.h"
 
@@ -34,8 +34,8 @@ GaitCoreConfig Recentring(const std::string& gait = "pair", int k_max = 10) {
   return c;
 }
 
-JointArray Pose(const std::array<double, 3>& q) {
-  JointArray a;
+LegJointArray Pose(const std::array<double, 3>& q) {
+  LegJointArray a;
   for (auto& v : a) v = JointVector(q[0], q[1], q[2]);
   return a;
 }
@@ -192,7 +192,7 @@ RC_GTEST_PROP(GaitCoreProp, MidStepDirectionChangeKeepsEveryPathContinuous, ()) 
   const double max_v = g.lift_magnitude() * 0.5 / 1000 + 1e-12;
   MotionCommand c;
   FootArray prev = g.targets();
-  JointArray prev_q = g.joints();
+  LegJointArray prev_q = g.joints();
   for (int t = 0; t < 400; ++t) {
     if (*rc::gen::inRange(0, 4) == 0) c.walk_m = *WalkVector(stride);  // any tick, often mid-step
     g.Step(c);
@@ -334,7 +334,7 @@ RC_GTEST_PROP(GaitCoreProp, NoNonFiniteAndNoJointOutsideItsLimitsWhateverTheComm
   GaitCoreConfig cfg = Config();
   cfg.ik_mode = *rc::gen::element(IkMode::kClosedLoop, IkMode::kOpenLoop);
   GaitCore g(Robot(), cfg);
-  JointArray prev = g.joints();
+  LegJointArray prev = g.joints();
   for (int t = 0; t < 300; ++t) {
     MotionCommand c;
     c.walk_m = Eigen::Vector2d(any(), any());
@@ -420,10 +420,10 @@ TEST(GaitCoreTest, SitWhileWalkingFinishesTheStepAndNeutralisesTheBody) {
 
 TEST(GaitCoreTest, StandUpFromAnArbitraryPoseRampsToRestFirst) {
   GaitCore g(Robot(), Config());
-  JointArray q = Pose({0.3, 0.2, 0.5});
+  LegJointArray q = Pose({0.3, 0.2, 0.5});
   g.Reset(q);
   g.RequestStand();
-  JointArray prev = g.joints();
+  LegJointArray prev = g.joints();
   for (int t = 0; t < 1000 && g.mode() != Mode::kStanding; ++t) {
     g.Step(MotionCommand{});
     for (int i = 0; i < kNumLegs; ++i)
@@ -466,17 +466,17 @@ TEST(GaitCoreTest, FootHeightsAreFigureFour) {
   }
 }
 
-// --- Touch-down confirmation (issue 5: the pair that landed is on the ground before the next
+// --- Touch-down confirmation (the pair that landed is on the ground before the next
 // pair lifts). The "servo" here is a first-order lag of time constant tau behind the command,
 // sampled once per tick, as the simulator's XL430 model does with tau = 1 / position_gain.
-JointArray Lagged(const JointArray& measured, const JointArray& commanded, double alpha) {
-  JointArray out;
+LegJointArray Lagged(const LegJointArray& measured, const LegJointArray& commanded, double alpha) {
+  LegJointArray out;
   for (int i = 0; i < kNumLegs; ++i) out[i] = measured[i] + alpha * (commanded[i] - measured[i]);
   return out;
 }
 
 // The highest swing foot above the measured stance plane.
-double WorstClearance(const GaitCore& g, const JointArray& measured,
+double WorstClearance(const GaitCore& g, const LegJointArray& measured,
                       const std::array<bool, kNumLegs>& swing) {
   std::array<bool, kNumLegs> stance;
   for (int i = 0; i < kNumLegs; ++i) stance[i] = !swing[i];
@@ -496,7 +496,7 @@ TEST(GaitCoreTest, MeasuredClearanceIsTheHeightAboveTheStancePlane) {
                                 Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()))
                                    .toRotationMatrix();
   const Eigen::Vector3d n = tilt * Eigen::Vector3d::UnitZ();
-  JointArray q;
+  LegJointArray q;
   for (int i = 0; i < kNumLegs; ++i) {
     Eigen::Vector3d foot = kin.leg(i).FootPosition(JointVector(0, 0.35, -0.35));
     foot.z() = 0;
@@ -523,7 +523,7 @@ TEST(GaitCoreTest, SwingWaitsForItsFeetToBeMeasuredDown) {
   MotionCommand c;
   c.walk_m = Eigen::Vector2d(0.04, 0);
   const double alpha = 1 - std::exp(-(1.0 / 50) / 0.05);  // tau = 50 ms at 50 Hz
-  JointArray measured = g.joints();
+  LegJointArray measured = g.joints();
   int waits_seen = 0;
   for (int t = 0; t < 200; ++t) {
     g.SetMeasured(&measured);
@@ -566,7 +566,7 @@ TEST(GaitCoreTest, TouchdownWaitEndsAtTheTimeout) {
   GaitCore g = Standing(cfg);
   MotionCommand c;
   c.walk_m = Eigen::Vector2d(0.04, 0);
-  JointArray stuck = g.joints();  // measured: the pose before lift-off, lifted 2 cm
+  LegJointArray stuck = g.joints();  // measured: the pose before lift-off, lifted 2 cm
   for (int t = 0; t <= cfg.gait.k_max; ++t) g.Step(c);
   for (int i = 0; i < kNumLegs; ++i)
     if (g.lifted(i))
@@ -591,7 +591,7 @@ TEST(GaitCoreTest, WithoutAMeasurementOrWithTheWaitOffTheTimingIsThePapers) {
   MotionCommand c;
   c.walk_m = Eigen::Vector2d(0.03, 0.01);
   c.body_rate = Eigen::Vector3d(0, 0.1, 0);
-  JointArray far = plain.joints();
+  LegJointArray far = plain.joints();
   for (auto& q : far) q = JointVector(0.3, 1.0, -1.0);  // "measured" nowhere near the command
   for (int t = 0; t < 100; ++t) {
     plain.Step(c);
@@ -611,7 +611,7 @@ TEST(GaitCoreTest, BodyManipulationGoesOnDuringATouchdownWait) {
   MotionCommand c;
   c.walk_m = Eigen::Vector2d(0.04, 0);
   for (int t = 0; t <= cfg.gait.k_max; ++t) g.Step(c);
-  JointArray up = g.joints();
+  LegJointArray up = g.joints();
   for (int i = 0; i < kNumLegs; ++i)
     if (g.lifted(i))
       up[i] = g.kinematics().leg(i).InverseKinematics(g.Foot(i) + Eigen::Vector3d(0, 0, 0.005)).q;
@@ -636,7 +636,7 @@ RC_GTEST_PROP(GaitCoreProp, LaggingServosNeverLeaveFewerThanTheStanceOnTheGround
   MotionCommand c;
   c.walk_m = *WalkVector(cfg.gait.stride_m);
   c.yaw_rate = *Uniform(-0.3, 0.3);
-  JointArray measured = g.joints(), prev = g.joints();
+  LegJointArray measured = g.joints(), prev = g.joints();
   for (int t = 0; t < 300; ++t) {
     const bool at_end = g.swinging() && g.k() == g.gait().k_max;
     std::array<bool, kNumLegs> legs{};
@@ -747,7 +747,7 @@ RC_GTEST_PROP(GaitCoreProp, RecentringBoundsALiftedFootsStepAndTheJointSteps, ()
   const double max_h = (1 + cfg.recentre_step_fraction) * cfg.gait.stride_m / km + 1e-12;
   MotionCommand c;
   FootArray prev = g.targets();
-  JointArray prev_q = g.joints();
+  LegJointArray prev_q = g.joints();
   for (int t = 0; t < 400; ++t) {
     if (*rc::gen::inRange(0, 4) == 0) {
       c.walk_m = *WalkVector(cfg.gait.stride_m);

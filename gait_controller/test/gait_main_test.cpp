@@ -1,5 +1,5 @@
 // Tests gait_controller/gait_main.cpp: starts the real hexapod-gait in this test's private
-// network namespace (NETNS), talks to it over real udpm, and checks issue 4's done-when list.
+// network namespace (NETNS), talks to it over real udpm, and checks its safety rules.
 
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -23,8 +23,8 @@ const RobotDescription& Robot() {
   return d;
 }
 
-JointArray RandomPose(std::mt19937_64& rng) {
-  JointArray q{};
+PerJoint RandomPose(std::mt19937_64& rng) {
+  PerJoint q{};
   for (int i = 0; i < kNumJoints; ++i) {
     std::uniform_real_distribution<double> u(Robot().joint_min_rad[i % 3],
                                              Robot().joint_max_rad[i % 3]);
@@ -33,7 +33,7 @@ JointArray RandomPose(std::mt19937_64& rng) {
   return q;
 }
 
-JointVector LegOf(const JointArray& q, int leg) {
+JointVector LegOf(const PerJoint& q, int leg) {
   return JointVector(q[JointIndex(leg, 0)], q[JointIndex(leg, 1)], q[JointIndex(leg, 2)]);
 }
 
@@ -57,7 +57,7 @@ TEST(SimModelTest, PlacedPoseReadsBackAsTableIAngles) {
   const RobotKinematics kin(Robot());
   OdeModel model(Robot(), SimConfig{}, SomeBodyPose(), UniformPose(Robot().home_rad));
   for (int trial = 0; trial < 200; ++trial) {
-    const JointArray q = RandomPose(rng);
+    const PerJoint q = RandomPose(rng);
     model.Teleport(SomeBodyPose(), q);
     for (int i = 0; i < kNumJoints; ++i)
       ASSERT_NEAR(model.JointAngle(i), q[i], 1e-9) << "joint " << i;
@@ -87,12 +87,12 @@ Eigen::Vector3d KinCliFoot(int leg, const JointVector& q) {
 }
 
 TEST(SimModelTest, FeetAgreeWithHexapodKinFk) {
-  // Issue 5: each simulated foot centre equals `hexapod-kin fk` for the same joint angles
+  // Each simulated foot centre equals `hexapod-kin fk` for the same joint angles
   // (1e-9 m: JSON carries 17 significant digits, the rest is rounding in the chains).
   std::mt19937_64 rng(3);
   OdeModel model(Robot(), SimConfig{}, SomeBodyPose(), UniformPose(Robot().home_rad));
   for (int trial = 0; trial < 10; ++trial) {
-    const JointArray q = RandomPose(rng);
+    const PerJoint q = RandomPose(rng);
     model.Teleport(SomeBodyPose(), q);
     for (int leg = 0; leg < kNumLegs; ++leg)
       EXPECT_LT((FootInBody(model, leg) - KinCliFoot(leg, LegOf(q, leg))).norm(), 1e-9)
@@ -112,7 +112,7 @@ TEST(SimModelTest, DrivenJointsMoveFeetWhereForwardKinematicsSays) {
   OdeModel model(Robot(), config, SomeBodyPose(), UniformPose(Robot().home_rad));
   model.SetBodyFixed(true);
   for (int trial = 0; trial < 10; ++trial) {
-    const JointArray target = RandomPose(rng);
+    const PerJoint target = RandomPose(rng);
     for (int step = 0; step < 3000; ++step) {
       for (int i = 0; i < kNumJoints; ++i) {
         const double v = std::clamp(20.0 * (target[i] - model.JointAngle(i)), -6.0, 6.0);
@@ -120,7 +120,7 @@ TEST(SimModelTest, DrivenJointsMoveFeetWhereForwardKinematicsSays) {
       }
       model.Step(0.001);
     }
-    JointArray measured{};
+    PerJoint measured{};
     for (int i = 0; i < kNumJoints; ++i) {
       measured[i] = model.JointAngle(i);
       EXPECT_NEAR(measured[i], target[i], 2e-3) << "joint " << i << " did not reach its target";
@@ -136,7 +136,7 @@ TEST(SimModelTest, DrivenJointsMoveFeetWhereForwardKinematicsSays) {
 TEST(SimModelTest, PositiveAnglesTurnTheWayTableISays) {
   // Independent of FK: + hip moves leg 1's foot towards +y, + knee raises it, + ankle moves it out.
   OdeModel model(Robot(), SimConfig{}, Pose{}, UniformPose(Robot().home_rad));
-  JointArray q = UniformPose(Robot().home_rad);
+  PerJoint q = UniformPose(Robot().home_rad);
   model.Teleport(Pose{}, q);
   const Eigen::Vector3d p0 = model.FootCentre(0);
   q[0] += 0.1;
@@ -153,7 +153,7 @@ TEST(SimModelTest, PositiveAnglesTurnTheWayTableISays) {
 }
 
 TEST(SimModelTest, StandingHeightPutsFeetOnTheGround) {
-  const JointArray home = UniformPose(Robot().home_rad);
+  const PerJoint home = UniformPose(Robot().home_rad);
   const double h = StandingHeight(Robot(), home);
   // config/tigerbug.toml: feet 0.1143 m below the centre, foot radius 0.020 m.
   EXPECT_NEAR(h, 0.1143 + 0.020, 2e-4);
@@ -171,7 +171,7 @@ TEST(SimModelTest, StandingHeightPutsFeetOnTheGround) {
 TEST(SimModelTest, FallingRobotLandsOnItsFeetAndWeighsItsMass) {
   // Joints locked by stiff motors at home, dropped from 5 mm: after settling, the vertical
   // contact forces on the six feet add up to m g (within 1%: residual bounce and ODE's CFM).
-  const JointArray home = UniformPose(Robot().home_rad);
+  const PerJoint home = UniformPose(Robot().home_rad);
   Pose p;
   p.position.z() = StandingHeight(Robot(), home) + 0.005;
   OdeModel model(Robot(), SimConfig{}, p, home);

@@ -54,7 +54,7 @@ TEST(SimulatorTest, StartsStandingInTheHomePose) {
 }
 
 TEST(SimulatorTest, StandsStillForTenSeconds) {
-  // Issue 5: standing 10 s of sim time keeps the body height within 1 mm and does not slide.
+  // Standing 10 s of sim time keeps the body height within 1 mm and does not slide.
   // No command at all: the servos hold the start pose.
   Simulator sim(Robot(), Config());
   const Observation start = sim.observation();
@@ -93,7 +93,7 @@ TEST(SimulatorTest, StartsFromRestWithTheBodyOnTheGround) {
 
 TEST(SimulatorTest, RejectsNonFiniteAndOutOfRangeCommandsAsTheServoDriverDoes) {
   Simulator sim(Robot(), Config());
-  const JointArray before = sim.goals();
+  const PerJoint before = sim.goals();
   JointCommand cmd;
   cmd.tick = 5;
   cmd.position = UniformPose(Robot().home_rad);
@@ -350,7 +350,7 @@ TEST_P(BodyManipulationTest, FeetStayPlantedAndTheBodyMovesAsCommanded) {
   const Pose body0 = start.truth.body;
   // Feet in the start body frame (the IK's frame when the body has not moved).
   std::array<Eigen::Vector3d, kNumLegs> feet_world;
-  const JointArray home = UniformPose(Robot().home_rad);
+  const PerJoint home = UniformPose(Robot().home_rad);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const JointVector q(home[JointIndex(leg, 0)], home[JointIndex(leg, 1)],
                         home[JointIndex(leg, 2)]);

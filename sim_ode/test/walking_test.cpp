@@ -3,7 +3,7 @@
 // --lockstep and hexapod-gait exchange messages over the bus: joint state of tick n in,
 // joint command with state_tick n out, one control period simulated. Deterministic.
 //
-// Issue 5: 20 pair-gait cycles with V = 0.04 m move the body 1.5 V per cycle within 15%, also
+// 20 pair-gait cycles with V = 0.04 m move the body 1.5 V per cycle within 15%, also
 // sideways and diagonally; exactly the lifted pair is out of contact; turning with a yaw rate
 // changes the heading in the commanded sense. "Lifted" is the controller's swing, which ends
 // when its feet are measured down (touch-down confirmation, gait_controller/gait_core.h):
@@ -197,12 +197,12 @@ void ExpectWalk(const char* name, double vx, double vy) {
       name, r.displacement.x(), r.displacement.y(), expected.x(), expected.y(),
       100 * (r.displacement - expected).norm() / expected.norm(), r.heading_change, r.max_tilt);
   PrintContact(name, r);
-  // Issue 5: within 15% of the kinematic expectation, in the commanded direction.
+  // Within 15% of the kinematic expectation, in the commanded direction.
   EXPECT_LT((r.displacement - expected).norm(), 0.15 * expected.norm()) << name;
   // Straight means straight: less than 0.1 rad (6 degrees) of heading change over 1.2 m.
   EXPECT_LT(std::abs(r.heading_change), 0.1) << name;
   EXPECT_LT(r.max_tilt, 0.05) << name;
-  // Issue 5: exactly the lifted pair is out of contact. At every walking tick the feet of the
+  // Exactly the lifted pair is out of contact. At every walking tick the feet of the
   // swing are off the ground (from the end of their lift-off tick until their touch-down is
   // confirmed) and every other foot is on it; only the feet touch the ground.
   EXPECT_EQ(r.not_exactly_lifted, 0) << name;

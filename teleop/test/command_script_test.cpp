@@ -1,4 +1,4 @@
-// Tests teleop/command_script.cpp: the command script format of issue 3 / issue 6.
+// Tests teleop/command_script.cpp: the command script format.
 
 #include "teleop/command_script.h"
 
