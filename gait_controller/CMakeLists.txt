@@ -42,13 +42,15 @@ if(HEXAPOD_BUILD_BENCHMARKS)
 endif()
 
 if(HEXAPOD_BUILD_TESTS)
-  hexapod_add_test(NAME gait_tools_test SOURCES test/tools_test.cpp LIBS nlohmann_json::nlohmann_json)
+  hexapod_add_test(NAME gait_tools_test SOURCES test/tools_test.cpp
+                   LIBS nlohmann_json::nlohmann_json hexapod_test_support)
   add_dependencies(gait_tools_test hexapod-kin hexapod-gait-offline)
 endif()
 
 add_executable(hexapod-gait gait_main.cpp)
 target_link_libraries(hexapod-gait PRIVATE hexapod_controller_flags hexapod_bus)
 if(HEXAPOD_BUILD_TESTS)
-  hexapod_add_test(NAME gait_main_test SOURCES test/gait_main_test.cpp LIBS hexapod_bus hexapod_robot NETNS TIMEOUT 120)
+  hexapod_add_test(NAME gait_main_test SOURCES test/gait_main_test.cpp LIBS hexapod_bus hexapod_robot
+                   hexapod_test_support NETNS TIMEOUT 120)
   add_dependencies(gait_main_test hexapod-gait)
 endif()

@@ -53,7 +53,8 @@ if(HEXAPOD_BUILD_TESTS)
                    Threads::Threads)
   # The two executables as processes, with LCM, in a private network namespace.
   hexapod_add_test(NAME servo_process_test SOURCES test/process_test.cpp
-                   LIBS hexapod_servo_core hexapod_bus nlohmann_json::nlohmann_json NETNS)
+                   LIBS hexapod_servo_core hexapod_bus nlohmann_json::nlohmann_json
+                   hexapod_test_support NETNS)
   add_dependencies(servo_process_test hexapod-servo hexapod-servo-emu)
 endif()
 

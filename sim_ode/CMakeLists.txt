@@ -21,7 +21,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME sim_config_test SOURCES test/sim_config_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME servo_test SOURCES test/servo_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME sim_model_test SOURCES test/sim_model_test.cpp
-    LIBS hexapod_sim_core nlohmann_json::nlohmann_json)
+    LIBS hexapod_sim_core nlohmann_json::nlohmann_json hexapod_test_support)
   add_dependencies(sim_model_test hexapod-kin)  # compared with `hexapod-kin fk`
   hexapod_add_test(NAME simulator_test SOURCES test/simulator_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME sim_lcm_test SOURCES test/sim_lcm_test.cpp LIBS hexapod_sim_lcm)
@@ -29,7 +29,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME walking_test SOURCES test/walking_test.cpp LIBS hexapod_sim_lcm hexapod_controller_lcm hexapod_command_script TIMEOUT 600)
   # The process itself over real udpm, inside a private network namespace.
   hexapod_add_test(NAME sim_lockstep_test SOURCES test/sim_lockstep_test.cpp
-    LIBS hexapod_bus hexapod_robot nlohmann_json::nlohmann_json NETNS TIMEOUT 300)
+    LIBS hexapod_bus hexapod_robot nlohmann_json::nlohmann_json hexapod_test_support NETNS TIMEOUT 300)
   add_dependencies(sim_lockstep_test hexapod-sim hexapod-gait)
 endif()
 

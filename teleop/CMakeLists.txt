@@ -40,7 +40,7 @@ if(HEXAPOD_BUILD_TESTS)
     LIBS hexapod_teleop_core)
   # The real binary over real udpm, in a private network namespace.
   hexapod_add_test(NAME teleop_process_test SOURCES test/teleop_process_test.cpp
-    LIBS hexapod_teleop_core hexapod_bus SDL2::SDL2 util NETNS TIMEOUT 240)
+    LIBS hexapod_teleop_core hexapod_bus hexapod_test_support SDL2::SDL2 util NETNS TIMEOUT 240)
   add_dependencies(teleop_process_test hexapod-teleop)
 endif()
 
@@ -48,7 +48,7 @@ endif()
 if(HEXAPOD_BUILD_TESTS)
   add_executable(hexapod-teleop-timing bench/teleop_timing.cpp)
   target_include_directories(hexapod-teleop-timing PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(hexapod-teleop-timing PRIVATE hexapod_bus)
+  target_link_libraries(hexapod-teleop-timing PRIVATE hexapod_bus hexapod_test_support)
   target_compile_definitions(hexapod-teleop-timing PRIVATE HEXAPOD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(hexapod-teleop-timing hexapod-teleop)
 endif()

@@ -31,7 +31,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME image_test SOURCES test/image_test.cpp LIBS hexapod_viewer_image)
   # The real binary under Xvfb against messages published on the bus.
   hexapod_add_test(NAME hexapod_view_test SOURCES test/hexapod_view_test.cpp
-    LIBS hexapod_viewer_core hexapod_viewer_image hexapod_bus NETNS TIMEOUT 240)
+    LIBS hexapod_viewer_core hexapod_viewer_image hexapod_bus hexapod_test_support NETNS TIMEOUT 240)
   add_dependencies(hexapod_view_test hexapod-view)
   hexapod_add_test(NAME pose_cmd_test SOURCES test/pose_cmd_test.cpp
     LIBS hexapod_viewer_core hexapod_bus NETNS TIMEOUT 60)

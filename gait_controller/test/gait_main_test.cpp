@@ -19,6 +19,7 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
+#include "tests/support/child_process.h"
 #include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
@@ -36,48 +37,10 @@ const RobotDescription& Robot() {
   return d;
 }
 
-// The process under test; SIGTERM and reaped on destruction.
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    args.insert(args.begin(), kBin);
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(kBin.c_str(), argv.data());
-      _exit(127);
-    }
-  }
-  ~Process() { Stop(); }
-  bool Alive() {
-    if (pid_ <= 0) return false;
-    int status;
-    return waitpid(pid_, &status, WNOHANG) == 0;
-  }
-  int Stop() {
-    if (pid_ <= 0) return exit_;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    exit_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return exit_;
-  }
-
- private:
-  pid_t pid_ = -1;
-  int exit_ = -1;
-};
-
-// Runs a command, returns its exit code and output.
-int RunCommand(const std::string& cmd, std::string* out) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[512];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out->append(buf, n);
-  const int s = pclose(p);
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+// The process under test (stopped with SIGTERM and reaped on destruction).
+std::unique_ptr<test::ChildProcess> Gait(std::vector<std::string> args) {
+  args.insert(args.begin(), kBin);
+  return std::make_unique<test::ChildProcess>(args, test::ChildProcess::Options{.capture = false});
 }
 
 struct Bus {
@@ -177,20 +140,19 @@ void Drive(Bus& b, const std::string& sender, int64_t* seq, int n, double vx, do
 }
 
 TEST(GaitMainTest, HelpDocumentsEveryFlagAndBadInputFails) {
-  std::string out;
-  EXPECT_EQ(RunCommand(kBin + " --help", &out), 0);
+  const test::RunResult help = test::Run({kBin, "--help"});
+  EXPECT_EQ(help.status, 0);
   for (const char* flag : {"--lcm-url", "--config", "--rate", "--lockstep", "--auto-stand",
                            "--deadman", "--startup-window", "--ik-mode", "--touchdown-timeout",
                            "--touchdown-tolerance", "--no-recentre"})
-    EXPECT_NE(out.find(flag), std::string::npos) << flag;
-  out.clear();
-  EXPECT_NE(RunCommand(kBin + " --bogus", &out), 0);
-  EXPECT_NE(out.find("--bogus"), std::string::npos) << out;
-  out.clear();
-  EXPECT_EQ(RunCommand(kBin + " --config /nonexistent.toml", &out), 2);
-  EXPECT_NE(out.find("/nonexistent.toml"), std::string::npos) << out;
-  out.clear();
-  EXPECT_NE(RunCommand(kBin + " --rate -5", &out), 0);
+    EXPECT_NE(help.all().find(flag), std::string::npos) << flag;
+  const test::RunResult bogus = test::Run({kBin, "--bogus"});
+  EXPECT_NE(bogus.status, 0);
+  EXPECT_NE(bogus.all().find("--bogus"), std::string::npos) << bogus.all();
+  const test::RunResult config = test::Run({kBin, "--config", "/nonexistent.toml"});
+  EXPECT_EQ(config.status, 2);
+  EXPECT_NE(config.all().find("/nonexistent.toml"), std::string::npos) << config.all();
+  EXPECT_NE(test::Run({kBin, "--rate", "-5"}).status, 0);
 }
 
 TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
@@ -205,7 +167,7 @@ TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
     }
   } sink{&configs};
   b.lcm->subscribe(channels::kGaitConfig, &Sink::On, &sink);
-  Process p({"--ik-mode", "open", "--no-recentre", "--touchdown-timeout", "0.1", "--deadman",
+  const auto p = Gait({"--ik-mode", "open", "--no-recentre", "--touchdown-timeout", "0.1", "--deadman",
              "0.3", "--auto-stand"});
   ASSERT_TRUE(b.PumpUntil([&] { return configs.size() >= 2; }, 5000));
   const gait_config_t& c = configs.front();
@@ -225,7 +187,7 @@ TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
 
 TEST(GaitMainTest, WalksThenDeadmanStopsWithAllFeetDown) {
   Bus b;
-  Process p({});
+  const auto p = Gait({});
   ASSERT_TRUE(StartStanding(b));
   int64_t seq = 0;
   Drive(b, "pilot", &seq, 10, 0);  // neutral: arms the driver
@@ -265,12 +227,12 @@ TEST(GaitMainTest, WalksThenDeadmanStopsWithAllFeetDown) {
   EXPECT_EQ(s.active_sender, "");
   // It was still walking shortly after the stream stopped (the timeout is not instant).
   EXPECT_TRUE(b.statuses.front().walking || Lifted(b.statuses.front()) == 2);
-  EXPECT_TRUE(p.Alive());
+  EXPECT_TRUE(p->Alive());
 }
 
 TEST(GaitMainTest, SecondSenderIgnoredWhileTheFirstHoldsTheLock) {
   Bus b;
-  Process p({});
+  const auto p = Gait({});
   ASSERT_TRUE(StartStanding(b));
   int64_t seq_a = 0, seq_b = 0;
   Drive(b, "alice", &seq_a, 5, 0);
@@ -298,7 +260,7 @@ TEST(GaitMainTest, SecondSenderIgnoredWhileTheFirstHoldsTheLock) {
 
 TEST(GaitMainTest, FloodOfBadMessagesLeavesItRunningCountingAndSafe) {
   Bus b;
-  Process p({});
+  const auto p = Gait({});
   ASSERT_TRUE(StartStanding(b));
   int64_t seq = 0;
   Drive(b, "pilot", &seq, 5, 0);
@@ -341,7 +303,7 @@ TEST(GaitMainTest, FloodOfBadMessagesLeavesItRunningCountingAndSafe) {
     b.Pump(20);
   }
   b.Pump(100);
-  EXPECT_TRUE(p.Alive());
+  EXPECT_TRUE(p->Alive());
   ASSERT_FALSE(b.statuses.empty());
   const gait_status_t& st = b.statuses.back();
   // UDP drops some of a flood this dense (the socket buffer overflows), so the counts are
@@ -362,7 +324,7 @@ TEST(GaitMainTest, FloodOfBadMessagesLeavesItRunningCountingAndSafe) {
 // then wait for the joint command answering it. Returns the encoded commands.
 std::vector<std::vector<uint8_t>> LockstepRun(int ticks) {
   Bus b;
-  Process p({"--lockstep"});
+  const auto p = Gait({"--lockstep"});
   // Tick 0 (no teleop yet): repeat the state until the controller is up and answers.
   const bool up = b.PumpUntil(
       [&] {

@@ -14,23 +14,25 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/child_process.h"
+
 namespace {
 
 using nlohmann::json;
 const std::string kBin = HEXAPOD_BIN_DIR;
 
-int RunCommand(const std::string& cmd, std::string* out, bool with_stderr = false) {
-  FILE* p = popen((cmd + (with_stderr ? " 2>&1" : " 2>/dev/null")).c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out->append(buf, n);
-  const int s = pclose(p);
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+// Runs a program of the build with arguments separated by spaces.
+hexapod::test::RunResult RunTool(const std::string& tool, const std::string& args) {
+  std::vector<std::string> argv = {kBin + "/" + tool};
+  std::istringstream words(args);
+  for (std::string w; words >> w;) argv.push_back(w);
+  return hexapod::test::Run(argv);
 }
 
 json Kin(const std::string& args) {
-  std::string out;
-  EXPECT_EQ(RunCommand(kBin + "/hexapod-kin " + args, &out), 0) << args;
-  return json::parse(out);
+  const hexapod::test::RunResult r = RunTool("hexapod-kin", args);
+  EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+  return json::parse(r.out);
 }
 
 std::string Num(double v) {
@@ -94,9 +96,9 @@ TEST(HexapodKinTest, InverseRoundTripsAndGeometry) {
 TEST(HexapodKinTest, BadInputGivesAnErrorAndNonZeroExit) {
   for (const char* bad :
        {"fk 7 0 0 0", "fk 1 0 nan 0", "fk 1 0", "--config /nonexistent geometry", "wobble"}) {
-    std::string out;
-    EXPECT_NE(RunCommand(kBin + "/hexapod-kin " + bad, &out, true), 0) << bad;
-    EXPECT_FALSE(out.empty()) << bad;
+    const hexapod::test::RunResult r = RunTool("hexapod-kin", bad);
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_FALSE(r.all().empty()) << bad;
   }
 }
 
@@ -104,10 +106,7 @@ TEST(HexapodGaitOfflineTest, StandWalkStopAsCsv) {
   const std::string dir = ::testing::TempDir();
   const std::string script = dir + "/offline_test_script.txt", csv = dir + "/offline_test.csv";
   std::ofstream(script) << "0 stand\n4 walk vx=0.04\n6 neutral\n7 end\n";
-  std::string out;
-  ASSERT_EQ(
-      RunCommand(kBin + "/hexapod-gait-offline " + script + " --csv " + csv + " --rate 50", &out),
-      0);
+  ASSERT_EQ(RunTool("hexapod-gait-offline", script + " --csv " + csv + " --rate 50").status, 0);
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
@@ -142,13 +141,10 @@ TEST(HexapodGaitOfflineTest, StandWalkStopAsCsv) {
   EXPECT_GT(std::abs(ticks[260][1][4] - ticks[200][1][4]), 0.005);  // leg 2 moved while walking
 
   std::ofstream(script) << "0 walk vx=banana\n";
-  out.clear();
-  EXPECT_EQ(RunCommand(kBin + "/hexapod-gait-offline " + script + " --csv " + csv, &out, true), 2);
-  EXPECT_NE(out.find("banana"), std::string::npos) << out;
-  out.clear();
-  EXPECT_NE(RunCommand(kBin + "/hexapod-gait-offline " + script + " --csv " + csv + " --rate -5",
-                       &out, true),
-            0);
+  const hexapod::test::RunResult banana = RunTool("hexapod-gait-offline", script + " --csv " + csv);
+  EXPECT_EQ(banana.status, 2);
+  EXPECT_NE(banana.all().find("banana"), std::string::npos) << banana.all();
+  EXPECT_NE(RunTool("hexapod-gait-offline", script + " --csv " + csv + " --rate -5").status, 0);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/servo_status_t.hpp"
 #include "servo_driver/calibration.h"
+#include "tests/support/child_process.h"
 
 extern char** environ;
 
@@ -33,31 +34,7 @@ namespace {
 
 const std::string kBin = HEXAPOD_BIN_DIR;
 
-pid_t Spawn(const std::vector<std::string>& args, const std::string& out_path) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-int WaitExit(pid_t pid, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
-  return -1;
-}
+using hexapod::test::ChildProcess;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -66,14 +43,11 @@ std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
-// Runs a command to completion; returns its exit code and output.
-int RunCommand(const std::vector<std::string>& args, std::string* output, const std::string& dir) {
-  const std::string out = dir + "/cmd.out";
-  const pid_t pid = Spawn(args, out);
-  EXPECT_GT(pid, 0);
-  const int rc = WaitExit(pid, 20);
-  *output = ReadFile(out);
-  return rc;
+// The output of a bad invocation: its exit status and what it said on stdout and stderr.
+int RunCommand(const std::vector<std::string>& args, std::string* output) {
+  const hexapod::test::RunResult r = hexapod::test::Run(args, 20);
+  *output = r.all();
+  return r.status;
 }
 
 class Listener {
@@ -118,18 +92,16 @@ class ProcessTest : public ::testing::Test {
 };
 
 TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
-  const pid_t emu = Spawn({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--control",
-                           Path("ctl"), "--state-file", Path("state.json"), "--spread", "30"},
-                          Path("emu.log"));
-  ASSERT_GT(emu, 0);
+  ChildProcess emu({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--control", Path("ctl"),
+                    "--state-file", Path("state.json"), "--spread", "30"});
+  ASSERT_TRUE(emu.started());
   for (int i = 0; i < 200 && !std::filesystem::exists(Path("bus")); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ASSERT_TRUE(std::filesystem::exists(Path("bus"))) << ReadFile(Path("emu.log"));
-  const pid_t drv = Spawn({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.3",
-                           "--retry-interval", "0.1", "--reply-margin-us", "20000"},
-                          Path("servo.log"));
-  ASSERT_GT(drv, 0);
+  ASSERT_TRUE(std::filesystem::exists(Path("bus"))) << emu.Stderr();
+  ChildProcess drv({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.3",
+                    "--retry-interval", "0.1", "--reply-margin-us", "20000"});
+  ASSERT_TRUE(drv.started());
 
   lcm::LCM lcm;
   ASSERT_TRUE(lcm.good());
@@ -168,7 +140,7 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
     return false;
   };
 
-  ASSERT_TRUE(state_of("tracking", 5.0, true)) << ReadFile(Path("servo.log"));
+  ASSERT_TRUE(state_of("tracking", 5.0, true)) << drv.Stderr();
   drive(0.5, true);
   {
     std::lock_guard<std::mutex> lock(listener.mu);
@@ -193,7 +165,7 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
   { std::ofstream(Path("ctl")) << "unplug\n"; }
   drive(0.6, true);
   { std::ofstream(Path("ctl")) << "replug\n"; }
-  EXPECT_TRUE(state_of("tracking", 5.0, true)) << ReadFile(Path("servo.log"));
+  EXPECT_TRUE(state_of("tracking", 5.0, true)) << drv.Stderr();
   {
     std::lock_guard<std::mutex> lock(listener.mu);
     EXPECT_TRUE(listener.saw_port_closed);
@@ -202,26 +174,23 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
   }
 
   // Commands stop: hold.
-  EXPECT_TRUE(state_of("holding", 2.0, false)) << ReadFile(Path("servo.log"));
+  EXPECT_TRUE(state_of("holding", 2.0, false)) << drv.Stderr();
 
-  kill(drv, SIGTERM);
-  kill(emu, SIGTERM);
-  EXPECT_EQ(WaitExit(drv, 5), 0) << ReadFile(Path("servo.log"));
-  EXPECT_EQ(WaitExit(emu, 5), 0) << ReadFile(Path("emu.log"));
-  const std::string log = ReadFile(Path("servo.log"));
+  EXPECT_EQ(drv.Stop(SIGTERM), 0) << drv.Stderr();
+  EXPECT_EQ(emu.Stop(SIGTERM), 0) << emu.Stderr();
+  const std::string log = drv.Stderr();
   EXPECT_NE(log.find("port lost"), std::string::npos) << log;
 }
 
 TEST_F(ProcessTest, BadFlagsAndBadFilesExitNonZeroWithAClearMessage) {
   std::string out;
-  EXPECT_NE(RunCommand({kBin + "/hexapod-servo"}, &out, dir_.string()), 0);
+  EXPECT_NE(RunCommand({kBin + "/hexapod-servo"}, &out), 0);
   EXPECT_NE(out.find("--port is required"), std::string::npos) << out;
   EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--timeout-action", "run"},
-                       &out, dir_.string()),
+                       &out),
             0);
   EXPECT_NE(out.find("--timeout-action"), std::string::npos) << out;
-  EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--baud", "250000"}, &out,
-                       dir_.string()),
+  EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--baud", "250000"}, &out),
             0);
   EXPECT_NE(out.find("unsupported baud rate"), std::string::npos) << out;
   std::string text = ReadFile(DefaultCalibrationPath());
@@ -229,11 +198,11 @@ TEST_F(ProcessTest, BadFlagsAndBadFilesExitNonZeroWithAClearMessage) {
   { std::ofstream(Path("bad.toml")) << text; }
   EXPECT_EQ(RunCommand(
                 {kBin + "/hexapod-servo", "--port", "/dev/null", "--calibration", Path("bad.toml")},
-                &out, dir_.string()),
+                &out),
             2);
   EXPECT_NE(out.find("leg2.hip.id"), std::string::npos) << out;
-  EXPECT_NE(RunCommand({kBin + "/hexapod-servo-emu", "--ids", "1-300"}, &out, dir_.string()), 0);
-  EXPECT_EQ(RunCommand({kBin + "/hexapod-servo", "--help"}, &out, dir_.string()), 0);
+  EXPECT_NE(RunCommand({kBin + "/hexapod-servo-emu", "--ids", "1-300"}, &out), 0);
+  EXPECT_EQ(RunCommand({kBin + "/hexapod-servo", "--help"}, &out), 0);
   EXPECT_NE(out.find("--fault-action"), std::string::npos);
 }
 

@@ -19,6 +19,7 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
+#include "tests/support/child_process.h"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
@@ -32,45 +33,8 @@ namespace {
 
 const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
 
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~Process() {
-    if (pid_ > 0 && !waited_) {
-      kill(pid_, SIGKILL);
-      Wait();
-    }
-  }
-  bool Running() {
-    if (pid_ <= 0 || waited_) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      waited_ = true;
-      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      return false;
-    }
-    return true;
-  }
-  int Wait() {
-    if (!waited_ && pid_ > 0) {
-      int status = 0;
-      waitpid(pid_, &status, 0);
-      waited_ = true;
-      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
-    return exit_code_;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool waited_ = false;
-  int exit_code_ = -1;
-};
+using hexapod::test::ChildProcess;
+const ChildProcess::Options kInheritOutput{.capture = false};
 
 std::string Bin() { return std::string(HEXAPOD_BIN_DIR) + "/hexapod-sim"; }
 
@@ -123,14 +87,14 @@ nlohmann::json RunSim(Controller& c, std::vector<std::string> args, const std::s
   lcm->subscribe(hexapod::channels::kJointState, &Controller::OnState, &c);
   lcm->subscribe(hexapod::channels::kSimTruth, &Controller::OnTruth, &c);
   args.insert(args.begin(), {Bin(), "--lcm-url", kUrl, "--quiet", "--summary", summary});
-  Process sim(args);
+  ChildProcess sim(args, kInheritOutput);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (sim.Running() && std::chrono::steady_clock::now() < deadline)
+  while (sim.Alive() && std::chrono::steady_clock::now() < deadline)
     hexapod::bus::HandleFor(*lcm, 10);
   // Drain what is still in flight.
   while (hexapod::bus::HandleFor(*lcm, 50)) {
   }
-  EXPECT_EQ(sim.Wait(), 0);
+  EXPECT_EQ(sim.Wait(60), 0);
   return ReadJson(summary);
 }
 
@@ -239,16 +203,18 @@ TEST(SimLockstepTest, WalksWithTheRealGaitControllerInLockstep) {
   pilot.lcm = lcm.get();
   lcm->subscribe(hexapod::channels::kJointState, &Pilot::OnState, &pilot);
   lcm->subscribe(hexapod::channels::kGaitStatus, &Pilot::OnStatus, &pilot);
-  Process gait({std::string(HEXAPOD_BIN_DIR) + "/hexapod-gait", "--lcm-url", kUrl, "--lockstep"});
+  ChildProcess gait({std::string(HEXAPOD_BIN_DIR) + "/hexapod-gait", "--lcm-url", kUrl, "--lockstep"},
+                    kInheritOutput);
   // Let the controller subscribe before the simulator publishes its first state.
   for (int i = 0; i < 30; ++i) hexapod::bus::HandleFor(*lcm, 10);
   const std::string summary = TempPath("gait");
-  Process sim({Bin(), "--lcm-url", kUrl, "--quiet", "--lockstep", "--duration", "12", "--summary",
-               summary});
+  ChildProcess sim({Bin(), "--lcm-url", kUrl, "--quiet", "--lockstep", "--duration", "12", "--summary",
+                    summary},
+                   kInheritOutput);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (sim.Running() && std::chrono::steady_clock::now() < deadline)
+  while (sim.Alive() && std::chrono::steady_clock::now() < deadline)
     hexapod::bus::HandleFor(*lcm, 10);
-  ASSERT_EQ(sim.Wait(), 0);
+  ASSERT_EQ(sim.Wait(60), 0);
   const nlohmann::json s = ReadJson(summary);
   const double dx = s["displacement_m"][0].get<double>(), dy = s["displacement_m"][1].get<double>();
   // The neutral command may reach the controller a tick after the 30th swing ended, in time
@@ -270,10 +236,10 @@ TEST(SimLockstepTest, WalksWithTheRealGaitControllerInLockstep) {
 }
 
 TEST(SimLockstepTest, BadFlagsAndConfigFailClearly) {
-  EXPECT_NE(Process({Bin(), "--speed", "-1"}).Wait(), 0);
-  EXPECT_NE(Process({Bin(), "--start", "sideways"}).Wait(), 0);
-  EXPECT_EQ(Process({Bin(), "--config", "/nonexistent.toml"}).Wait(), 2);
-  EXPECT_EQ(Process({Bin(), "--help"}).Wait(), 0);
+  EXPECT_NE(hexapod::test::Run({Bin(), "--speed", "-1"}, 30).status, 0);
+  EXPECT_NE(hexapod::test::Run({Bin(), "--start", "sideways"}, 30).status, 0);
+  EXPECT_EQ(hexapod::test::Run({Bin(), "--config", "/nonexistent.toml"}, 30).status, 2);
+  EXPECT_EQ(hexapod::test::Run({Bin(), "--help"}, 30).status, 0);
 }
 
 }  // namespace

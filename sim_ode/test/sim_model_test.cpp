@@ -2,6 +2,7 @@
 // (robot_model/kinematics.h, the function behind `hexapod-kin fk`): joint zero, sign and
 // axes, foot centres, masses, and the standing height.
 
+#include "tests/support/child_process.h"
 #include "sim_ode/sim_model.h"
 
 #include <gtest/gtest.h>
@@ -72,16 +73,16 @@ TEST(SimModelTest, PlacedPoseReadsBackAsTableIAngles) {
 // `hexapod-kin fk LEG T1 T2 T3` (gait_controller/kin_main.cpp), the command line face of
 // the same kinematics: its foot position as JSON.
 Eigen::Vector3d KinCliFoot(int leg, const JointVector& q) {
-  char cmd[512];
-  std::snprintf(cmd, sizeof cmd, "%s/hexapod-kin --config %s fk %d %.17g %.17g %.17g",
-                HEXAPOD_BIN_DIR, HEXAPOD_DEFAULT_CONFIG, leg + 1, q[0], q[1], q[2]);
-  std::string out;
-  if (FILE* p = popen(cmd, "r")) {
-    char buf[1024];
-    while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-    EXPECT_EQ(pclose(p), 0) << cmd;
-  }
-  const nlohmann::json j = nlohmann::json::parse(out);
+  auto number = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return std::string(b);
+  };
+  const test::RunResult r =
+      test::Run({std::string(HEXAPOD_BIN_DIR) + "/hexapod-kin", "--config", HEXAPOD_DEFAULT_CONFIG,
+                 "fk", std::to_string(leg + 1), number(q[0]), number(q[1]), number(q[2])});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
   return Eigen::Vector3d(j["foot"][0].get<double>(), j["foot"][1].get<double>(),
                          j["foot"][2].get<double>());
 }

@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/child_process.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/gamepad_t.hpp"
@@ -60,60 +61,23 @@ inline std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
-// A child process with stdout/stderr in files.
-class Process {
+// hexapod-teleop with `args`, its output captured (tests/support/child_process.h). `tag`
+// names the run in failure messages; `realtime` appends --realtime (except to --help).
+class Process : public test::ChildProcess {
  public:
-  /// Starts kBinary with `args`; output in <TempDir()>/<tag>.out/.err. realtime appends
-  /// --realtime (except to --help).
-  explicit Process(std::vector<std::string> args, const std::string& tag, bool realtime = true) {
-    out_ = TempDir() + "/" + tag + ".out";
-    err_ = TempDir() + "/" + tag + ".err";
-    args.insert(args.begin(), kBinary);
-    // Timing checks need the process to run when its timer fires, on a machine shared with
-    // builds; --realtime asks for SCHED_FIFO (and falls back, with a warning, if refused).
-    if (realtime && args.size() > 1 && args[1] != "--help") args.push_back("--realtime");
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, err_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (posix_spawn(&pid_, kBinary.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Process() {
-    if (pid_ > 0 && !exited_) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  // Exit code, or -1 on timeout / signal.
-  int Wait(double timeout_s) {
-    if (exited_) return status_;
-    const double end = MonoS() + timeout_s;
-    do {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return status_;
-      }
-      if (timeout_s > 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    } while (MonoS() < end);
-    return -1;
-  }
-  void Signal(int sig) { kill(pid_, sig); }
-  std::string Stdout() const { return ReadFile(out_); }
-  std::string Stderr() const { return ReadFile(err_); }
-  pid_t pid() const { return pid_; }
+  Process(std::vector<std::string> args, const std::string& tag, bool realtime = true)
+      : test::ChildProcess(Command(std::move(args), realtime)), tag_(tag) {}
+  const std::string& tag() const { return tag_; }
 
  private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = -1;
-  std::string out_, err_;
+  static std::vector<std::string> Command(std::vector<std::string> args, bool realtime) {
+    // Timing checks need the process to run when its timer fires, on a machine shared with
+    // builds; --realtime asks for SCHED_FIFO (and falls back, with a warning, if refused).
+    if (realtime && !args.empty() && args[0] != "--help") args.push_back("--realtime");
+    args.insert(args.begin(), kBinary);
+    return args;
+  }
+  std::string tag_;
 };
 
 template <typename T>

@@ -24,6 +24,7 @@
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "robot_model/description.h"
+#include "tests/support/child_process.h"
 #include "viewer/image.h"
 #include "viewer/preview.h"
 
@@ -34,10 +35,6 @@ namespace fs = std::filesystem;
 const std::string kView = std::string(HEXAPOD_BIN_DIR) + "/hexapod-view";
 const std::string kUrl = "udpm://239.255.76.67:7667?ttl=0";
 
-struct Result {
-  int exit_code = -1;  // -1: killed after the timeout
-  std::string out, err;
-};
 
 std::string Slurp(const std::string& path) {
   std::ifstream f(path);
@@ -60,42 +57,10 @@ fs::path TempDir() {
 // the viewer's (its own code is leak-checked by the unit tests), so the GL runs skip them.
 const char* const kNoThirdPartyLeaks = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0";
 
-// Runs argv with extra environment entries ("NAME=value"), stdout/stderr to files.
-Result RunProcess(const std::vector<std::string>& argv, const std::vector<std::string>& env = {},
-                  double timeout_s = 60) {
-  static int counter = 0;
-  const std::string out = (TempDir() / ("out" + std::to_string(counter))).string();
-  const std::string err = (TempDir() / ("err" + std::to_string(counter++))).string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(o, 1);
-    dup2(e, 2);
-    for (const std::string& kv : env) putenv(const_cast<char*>(kv.c_str()));
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  Result r;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      r.out = Slurp(out);
-      r.err = Slurp(err);
-      return r;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
+// Runs argv with extra environment entries ("NAME=value"): its exit status and output.
+hexapod::test::RunResult RunProcess(const std::vector<std::string>& argv,
+                                    const std::vector<std::string>& env = {}, double timeout_s = 60) {
+  return hexapod::test::Run(argv, timeout_s, env);
 }
 
 // A private X server for the screenshots; Xvfb picks a free display and tells us which.
@@ -196,8 +161,8 @@ int OrangePixels(const Image& img) {
 }
 
 TEST(HexapodViewTest, HelpListsTheFlags) {
-  const Result r = RunProcess({kView, "--help"});
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const hexapod::test::RunResult r = RunProcess({kView, "--help"});
+  EXPECT_EQ(r.status, 0) << r.err;
   for (const char* flag : {"--lcm-url", "--config", "--screenshot", "--after", "--width",
                            "--height", "--preview", "--view"}) {
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
@@ -210,8 +175,8 @@ TEST(HexapodViewTest, BadFlagsFailWithAMessage) {
                                                {kView, "--after", "1"},
                                                {kView, "--preview", "moonwalk"},
                                                {kView, "--view", "sky"}}) {
-    const Result r = RunProcess(argv);
-    EXPECT_NE(r.exit_code, 0) << argv[1];
+    const hexapod::test::RunResult r = RunProcess(argv);
+    EXPECT_NE(r.status, 0) << argv[1];
     EXPECT_FALSE(r.err.empty() && r.out.empty()) << argv[1];
   }
 }
@@ -223,8 +188,8 @@ TEST(HexapodViewTest, BadConfigFailsNamingTheKey) {
   toml.replace(at, 10, "L1 = -0.10");
   const std::string path = (TempDir() / "bad.toml").string();
   std::ofstream(path) << toml;
-  const Result r = RunProcess({kView, "--config", path, "--screenshot", "x.png"});
-  EXPECT_EQ(r.exit_code, 2);
+  const hexapod::test::RunResult r = RunProcess({kView, "--config", path, "--screenshot", "x.png"});
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("L1"), std::string::npos) << r.err;
 }
 
@@ -237,18 +202,18 @@ TEST(HexapodViewTest, ScreenshotShowsThePublishedPoseAndFollowsIt) {
     std::vector<std::string> argv = {kView, "--lcm-url", kUrl,  "--screenshot", path, "--after",
                                      "1.0", "--width",   "480", "--height",     "320"};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    const Result r = RunProcess(argv, env);
-    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    const hexapod::test::RunResult r = RunProcess(argv, env);
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
     return path;
   };
 
   // Nothing on the bus: the ground and sky only; --require-robot refuses to write.
   const Image empty = ReadPng(shoot("empty.png", {"--no-overlay"}));
   const std::string refused = (TempDir() / "refused.png").string();
-  const Result r = RunProcess({kView, "--lcm-url", kUrl, "--screenshot", refused, "--after", "0.3",
+  const hexapod::test::RunResult r = RunProcess({kView, "--lcm-url", kUrl, "--screenshot", refused, "--after", "0.3",
                                "--require-robot", "--width", "64", "--height", "64"},
                               env);
-  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_FALSE(fs::exists(refused));
 
   Image a, b, a_overlay, twin;
@@ -307,12 +272,12 @@ TEST(HexapodViewTest, GarbageOnTheBusIsCountedAndNeverDrawn) {
     }
   });
   const std::string path = (TempDir() / "garbage.png").string();
-  const Result r = RunProcess({kView, "--lcm-url", kUrl, "--screenshot", path, "--after", "1.0",
+  const hexapod::test::RunResult r = RunProcess({kView, "--lcm-url", kUrl, "--screenshot", path, "--after", "1.0",
                                "--require-robot", "--width", "320", "--height", "240"},
                               {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
   stop = true;
   pub.join();
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
   // The viewer reports how many it rejected: three bad messages per good one here.
   const size_t at = r.err.find("rejected ");
   ASSERT_NE(at, std::string::npos) << r.err;
@@ -325,10 +290,10 @@ TEST(HexapodViewTest, PreviewNeedsNoBus) {
   Xvfb x;
   ASSERT_FALSE(x.display().empty());
   const std::string path = (TempDir() / "preview.png").string();
-  const Result r = RunProcess({kView, "--preview", "combo", "--screenshot", path, "--after", "0",
+  const hexapod::test::RunResult r = RunProcess({kView, "--preview", "combo", "--screenshot", path, "--after", "0",
                                "--require-robot", "--width", "320", "--height", "240"},
                               {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(DistinctColours(ReadPng(path)), 200);
 }
 
