@@ -8,6 +8,17 @@ endif()
 
 option(HEXAPOD_BUILD_TESTS "Build the tests" ON)
 option(HEXAPOD_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The parts beyond the robot's own (controller, servo driver, logger, launcher, tools). A robot
+# computer needs none of them: -DHEXAPOD_BUILD_SIM=OFF -DHEXAPOD_BUILD_STATION=OFF
+# -DHEXAPOD_BUILD_JAVA=OFF builds without ODE, SDL2, OpenGL and Java (README.md, "Packages").
+option(HEXAPOD_BUILD_SIM "Build the simulator, hexapod-sim (needs ODE)" ON)
+option(HEXAPOD_BUILD_STATION "Build hexapod-teleop and hexapod-view (need SDL2, OpenGL)" ON)
+option(HEXAPOD_BUILD_JAVA "Build the Java message types jar and hexapod-spy (need a JDK, lcm-java)" ON)
+# The end-to-end tests run the whole stack: simulator, teleop and all.
+set(HEXAPOD_WHOLE_STACK OFF)
+if(HEXAPOD_BUILD_SIM AND HEXAPOD_BUILD_STATION)
+  set(HEXAPOD_WHOLE_STACK ON)
+endif()
 option(HEXAPOD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -25,30 +36,43 @@ if(HEXAPOD_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
-# Every executable in <build>/bin, the shared library next to it.
+# The build tree is laid out as an installed copy (cmake/HexapodData.cmake): executables in
+# <build>/bin, the shared libraries in <build>/lib/hexapod, the data in <build>/share/hexapod.
+include(cmake/HexapodData.cmake)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-# $ORIGIN-relative, so bin/ and lib/ can be copied as they are (cmake --install).
-set(CMAKE_BUILD_RPATH "\$ORIGIN/../lib")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${HEXAPOD_INSTALL_LIBDIR})
+# $ORIGIN-relative and the same built and installed: a program finds the libraries in
+# ../lib/hexapod, a library its siblings in its own folder. No path of the build tree is kept.
+set(CMAKE_INSTALL_RPATH "\$ORIGIN/../${HEXAPOD_INSTALL_LIBDIR};\$ORIGIN")
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
-# Dependencies, all from Debian packages (scripts/install-deps.sh).
+# Dependencies, all from Debian packages (scripts/install-deps.sh). The robot's own first.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
-pkg_check_modules(LCM_JAVA REQUIRED lcm-java)
-pkg_get_variable(LCM_JAR lcm-java classpath)
-pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SDL2 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Java REQUIRED COMPONENTS Development)
 find_program(LCM_GEN lcm-gen REQUIRED)
 include(cmake/HexapodLcm.cmake)
+if(HEXAPOD_BUILD_SIM)
+  pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+endif()
+if(HEXAPOD_BUILD_STATION)
+  find_package(SDL2 REQUIRED)  # the viewer finds OpenGL, SDL2_ttf and libpng itself
+endif()
+if(HEXAPOD_BUILD_JAVA)
+  pkg_check_modules(LCM_JAVA REQUIRED lcm-java)
+  pkg_get_variable(LCM_JAR lcm-java classpath)
+  find_package(Java REQUIRED COMPONENTS Development)
+endif()
 
-# The robot description every process reads unless given --config.
+# The robot description every process reads unless given --config (DefaultConfigPath finds
+# it next to the program; the tests and benchmarks name the repository's file).
 set(HEXAPOD_DEFAULT_CONFIG ${PROJECT_SOURCE_DIR}/config/tigerbug.toml)
+hexapod_data(DESTINATION config COMPONENT common FILES config/tigerbug.toml)
+hexapod_data(DESTINATION missions COMPONENT common FILES missions/demo.txt)
 
 if(HEXAPOD_BUILD_TESTS)
   enable_testing()
@@ -64,21 +88,22 @@ add_subdirectory(lcmtypes)
 add_subdirectory(bus)
 add_subdirectory(robot_model)
 add_subdirectory(gait_controller)
-add_subdirectory(teleop)
-add_subdirectory(sim_ode)
+add_subdirectory(teleop)  # its command script parser is the controller's too
+if(HEXAPOD_BUILD_SIM)
+  add_subdirectory(sim_ode)
+endif()
 add_subdirectory(servo_driver)
 add_subdirectory(logger)
-add_subdirectory(viewer)
+if(HEXAPOD_BUILD_STATION)
+  add_subdirectory(viewer)
+endif()
 add_subdirectory(launch)
-add_subdirectory(tools)
+if(HEXAPOD_BUILD_JAVA)
+  add_subdirectory(tools)
+endif()
 if(HEXAPOD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# cmake --install build --prefix /opt/hexapod: binaries, libraries, the robot description,
-# launch profiles, systemd units and missions (set HEXAPOD_CONFIG=<prefix>/config/tigerbug.toml).
-install(DIRECTORY ${PROJECT_BINARY_DIR}/bin/ DESTINATION bin USE_SOURCE_PERMISSIONS)
-install(DIRECTORY ${PROJECT_BINARY_DIR}/lib/ DESTINATION lib USE_SOURCE_PERMISSIONS)
-install(DIRECTORY ${PROJECT_BINARY_DIR}/share/ DESTINATION share)
-install(DIRECTORY config missions DESTINATION .)
-install(DIRECTORY launch/profiles launch/systemd DESTINATION launch)
+# `cmake --install build [--prefix DIR]`: each part installs its programs and data with the
+# component of its package.

@@ -5,6 +5,7 @@
 # Makes two INTERFACE libraries:
 #   <name>      the guarded headers: what every program includes;
 #   <name>_raw  lcm-gen's output as it is, only for the test that shows why the guard exists.
+# Sets <name>_HEADERS in the caller's scope: the guarded headers (what hexapod-dev installs).
 find_program(HEXAPOD_PERL perl REQUIRED)
 set(HEXAPOD_GUARD_DECODE ${CMAKE_CURRENT_LIST_DIR}/../lcmtypes/guard_decode.pl)
 
@@ -37,4 +38,5 @@ function(hexapod_lcm_cpp)
   add_library(${L_TARGET}_raw INTERFACE)
   add_dependencies(${L_TARGET}_raw ${L_TARGET}_headers)
   target_include_directories(${L_TARGET}_raw SYSTEM INTERFACE ${raw_dir})
+  set(${L_TARGET}_HEADERS ${guarded_headers} PARENT_SCOPE)
 endfunction()

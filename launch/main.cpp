@@ -15,6 +15,7 @@
 #include "bus/flags.h"
 #include "launch/profile.h"
 #include "launch/supervisor.h"
+#include "robot_model/data_files.h"
 
 namespace {
 
@@ -30,10 +31,10 @@ void Emit(const std::string& name, const std::string& line) {
 
 int main(int argc, char** argv) {
   using namespace hexapod::launch;
-  CLI::App app{"hexapod-launch: start the processes of a machine role (launch/profiles/*.toml), "
+  CLI::App app{"hexapod-launch: start the processes of a machine role (share/hexapod/profiles/*.toml), "
                "prefix their output, restart crashed ones with back-off, stop them in order on "
                "Ctrl-C/SIGTERM (publishers first, loggers last)."};
-  std::string profile_arg, lcm_url, profiles_dir = HEXAPOD_PROFILES_DIR;
+  std::string profile_arg, lcm_url, profiles_dir = hexapod::DataFile("profiles");
   std::vector<std::string> var_args;
   bool dry_run = false;
   app.add_option("profile", profile_arg, "Profile name (sim, robot, station, twin) or path to a .toml file")
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
                          : profiles_dir + "/" + profile_arg + ".toml";
   Profile profile;
   try {
-    profile = LoadProfile(path, vars);
+    profile = LoadProfile(path, vars, {{"data_dir", hexapod::DataDir()}});
   } catch (const ProfileError& e) {
     std::cerr << "hexapod-launch: " << e.what() << "\n";
     return 2;

@@ -62,7 +62,8 @@ bool BoolOr(const toml::table& t, std::string_view source, const std::string& ke
 }  // namespace
 
 Profile ParseProfile(std::string_view toml_text, std::string_view source,
-                     const std::map<std::string, std::string>& overrides) {
+                     const std::map<std::string, std::string>& overrides,
+                     const std::map<std::string, std::string>& builtins) {
   toml::table root;
   try {
     root = toml::parse(toml_text, source);
@@ -73,16 +74,18 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
   }
   Profile p;
   p.description = root["description"].value_or(std::string());
-  std::map<std::string, std::string> vars;
+  std::map<std::string, std::string> vars = builtins;
+  std::set<std::string> known;  // the profile's [vars] and every {placeholder} it uses
+  std::set<std::string> builtins_used;  // (not needed: builtins are not --var variables)
   if (const toml::table* vt = root["vars"].as_table()) {
     for (const auto& [k, v] : *vt) {
+      const std::string key = "vars." + std::string(k.str());
       auto s = v.value<std::string>();
-      if (!s) Fail(source, "vars." + std::string(k.str()), "must be a string");
-      vars[std::string(k.str())] = *s;
+      if (!s) Fail(source, key, "must be a string");
+      vars[std::string(k.str())] = Substitute(source, key, *s, builtins, &builtins_used);
+      known.insert(std::string(k.str()));
     }
   }
-  std::set<std::string> known;  // the profile's [vars] and every {placeholder} it uses
-  for (const auto& [k, v] : vars) known.insert(k);
   for (const auto& [k, v] : overrides) vars[k] = v;
 
   const toml::array* procs = root["process"].as_array();
@@ -117,6 +120,7 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     s.pass_lcm_url = BoolOr(*t, source, key, "lcm_url", true);
     p.processes.push_back(std::move(s));
   }
+  for (const auto& [k, v] : builtins) known.erase(k);
   // A mistyped --var must not be ignored (a robot would fall back to the default port).
   for (const auto& [k, v] : overrides) {
     if (known.count(k)) continue;
@@ -128,12 +132,13 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
   return p;
 }
 
-Profile LoadProfile(const std::string& path, const std::map<std::string, std::string>& vars) {
+Profile LoadProfile(const std::string& path, const std::map<std::string, std::string>& vars,
+                    const std::map<std::string, std::string>& builtins) {
   std::ifstream in(path);
   if (!in) throw ProfileError(path + ": cannot open the profile");
   std::stringstream text;
   text << in.rdbuf();
-  Profile p = ParseProfile(text.str(), path, vars);
+  Profile p = ParseProfile(text.str(), path, vars, builtins);
   std::string base = path.substr(path.find_last_of('/') + 1);
   p.name = base.substr(0, base.rfind(".toml"));
   return p;

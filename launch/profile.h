@@ -4,7 +4,7 @@
 //
 //   description = "..."
 //   [vars]                      # defaults for {name} placeholders, overridable with --var
-//   script = "missions/demo.txt"
+//   script = "{data_dir}/missions/demo.txt"
 //   [[process]]
 //   name = "sim"                # prefix of its output lines
 //   command = ["hexapod-sim", "--lockstep", "--script", "{script}"]
@@ -17,6 +17,8 @@
 //   lcm_url = true              # append --lcm-url URL when the launch has one
 //
 // A command's first word without a slash is looked up next to hexapod-launch (build/bin).
+// Built-in variables, usable in commands and in [vars] defaults, set by hexapod-launch:
+//   {data_dir}   the shipped data, share/hexapod/ (robot_model/data_files.h)
 
 #include <map>
 #include <stdexcept>
@@ -52,10 +54,14 @@ struct Profile {
 };
 
 /// Parses a profile. `vars` override the profile's [vars]; every {placeholder} in a command
-/// must be defined. Throws ProfileError naming the source, the key and the value.
+/// must be defined. `builtins` (e.g. {data_dir}) are defined for every profile and may also be
+/// used in its [vars] defaults; they are not --var variables. Throws ProfileError naming the
+/// source, the key and the value.
 Profile ParseProfile(std::string_view toml_text, std::string_view source,
-                     const std::map<std::string, std::string>& vars);
-Profile LoadProfile(const std::string& path, const std::map<std::string, std::string>& vars);
+                     const std::map<std::string, std::string>& vars,
+                     const std::map<std::string, std::string>& builtins = {});
+Profile LoadProfile(const std::string& path, const std::map<std::string, std::string>& vars,
+                    const std::map<std::string, std::string>& builtins = {});
 
 /// The order in which to stop: publishers in reverse start order, then stop_last ones.
 std::vector<size_t> StopOrder(const Profile& profile);

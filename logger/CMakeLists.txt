@@ -15,6 +15,7 @@ target_link_libraries(hexapod_log_core PUBLIC PkgConfig::LCM hexapod_lcmtypes he
 
 add_executable(hexapod-log main.cpp recorder_shell.cpp)
 target_link_libraries(hexapod-log PRIVATE hexapod_log_core hexapod_bus hexapod_controller_flags)
+install(TARGETS hexapod-log COMPONENT common)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME message_fields_test SOURCES test/message_fields_test.cpp

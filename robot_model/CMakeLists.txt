@@ -2,13 +2,15 @@
 # Pure: no clock, no socket, no global state.
 # toml_reader.cpp: typed TOML getters whose errors name the file, key and value (robot
 # description, sim config, teleop mapping); the only file here that includes toml++.
-add_library(hexapod_robot SHARED description.cpp kinematics.cpp toml_reader.cpp)
+# data_files.cpp: where the shipped data files are (next to the program, share/hexapod/).
+add_library(hexapod_robot SHARED description.cpp kinematics.cpp toml_reader.cpp data_files.cpp)
 target_include_directories(hexapod_robot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_robot PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
-target_compile_definitions(hexapod_robot PRIVATE HEXAPOD_DEFAULT_CONFIG="${HEXAPOD_DEFAULT_CONFIG}")
+install(TARGETS hexapod_robot LIBRARY DESTINATION ${HEXAPOD_INSTALL_LIBDIR} COMPONENT common)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME description_test SOURCES test/description_test.cpp LIBS hexapod_robot)
   hexapod_add_test(NAME kinematics_test SOURCES test/kinematics_test.cpp LIBS hexapod_robot)
   hexapod_add_test(NAME toml_reader_test SOURCES test/toml_reader_test.cpp LIBS hexapod_robot)
 endif()
+

@@ -1,11 +1,11 @@
 #include "robot_model/description.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <numbers>
 
+#include "robot_model/data_files.h"
 #include "robot_model/toml_reader.h"
 
 namespace hexapod {
@@ -116,10 +116,7 @@ RobotDescription LoadRobotDescription(const std::string& path) {
   return ParseRobotDescription(ReadConfigFile(path, "robot description"), path);
 }
 
-std::string DefaultConfigPath() {
-  if (const char* env = std::getenv("HEXAPOD_CONFIG"); env && *env) return env;
-  return HEXAPOD_DEFAULT_CONFIG;
-}
+std::string DefaultConfigPath() { return DataFile("config/tigerbug.toml", "HEXAPOD_CONFIG"); }
 
 int64_t FileHash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -101,8 +101,8 @@ RobotDescription ParseRobotDescription(std::string_view toml_text, std::string_v
 /// Reads and parses a description file. Throws ConfigError (also when it cannot be read).
 RobotDescription LoadRobotDescription(const std::string& path);
 
-/// The file a process reads when given no --config: $HEXAPOD_CONFIG if set, else the
-/// repository's config/tigerbug.toml.
+/// The file a process reads when given no --config: $HEXAPOD_CONFIG if set, else the shipped
+/// share/hexapod/config/tigerbug.toml next to the program (robot_model/data_files.h).
 std::string DefaultConfigPath();
 
 /// FNV-1a (64 bit) of a file's bytes, 0 when it cannot be read: names the description a run

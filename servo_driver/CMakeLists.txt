@@ -1,8 +1,6 @@
 # servo_driver: hexapod-servo, the real servo bus (DYNAMIXEL Protocol 2.0), and
 # hexapod-servo-emu, a fake bus of XL430 servos on a pseudo-terminal. See README.md.
 
-set(HEXAPOD_SERVO_DEFAULT_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/config/calibration.toml)
-
 # The pure core: protocol, calibration, bus client and driver logic (no clock, no I/O).
 add_library(hexapod_servo_core STATIC
   protocol.cpp
@@ -11,8 +9,7 @@ add_library(hexapod_servo_core STATIC
   driver.cpp)
 target_include_directories(hexapod_servo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_servo_core PUBLIC hexapod_robot PRIVATE tomlplusplus::tomlplusplus)
-target_compile_definitions(hexapod_servo_core PRIVATE
-  HEXAPOD_SERVO_DEFAULT_CALIBRATION="${HEXAPOD_SERVO_DEFAULT_CALIBRATION}")
+hexapod_data(DESTINATION servo COMPONENT robot FILES config/calibration.toml)
 
 # The shell's parts: LCM translation and the LibSerial port.
 add_library(hexapod_servo_lcm STATIC servo_lcm.cpp)
@@ -34,6 +31,7 @@ target_link_libraries(hexapod-servo PRIVATE hexapod_servo_serial hexapod_servo_l
                       CLI11::CLI11)
 add_executable(hexapod-servo-emu emulator/main.cpp)
 target_link_libraries(hexapod-servo-emu PRIVATE hexapod_servo_pty hexapod_flags Threads::Threads)
+install(TARGETS hexapod-servo hexapod-servo-emu COMPONENT robot)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME servo_protocol_test SOURCES test/protocol_test.cpp LIBS hexapod_servo_core)

@@ -4,12 +4,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
 
+#include "robot_model/data_files.h"
 #include "servo_driver/control_table.h"
 
 namespace hexapod::servo {
@@ -243,8 +243,7 @@ Calibration LoadCalibration(const std::string& path, const RobotDescription& rob
 }
 
 std::string DefaultCalibrationPath() {
-  if (const char* env = std::getenv("HEXAPOD_SERVO_CALIBRATION"); env && *env) return env;
-  return HEXAPOD_SERVO_DEFAULT_CALIBRATION;
+  return DataFile("servo/calibration.toml", "HEXAPOD_SERVO_CALIBRATION");
 }
 
 }  // namespace hexapod::servo

@@ -66,7 +66,8 @@ Calibration ParseCalibration(std::string_view toml_text, std::string_view source
 /// Reads and parses a calibration file. Throws ConfigError (also when it cannot be read).
 Calibration LoadCalibration(const std::string& path, const RobotDescription& robot);
 
-/// $HEXAPOD_SERVO_CALIBRATION if set, else the repository's servo_driver/config/calibration.toml.
+/// $HEXAPOD_SERVO_CALIBRATION if set, else the shipped share/hexapod/servo/calibration.toml
+/// (servo_driver/config/calibration.toml; robot_model/data_files.h).
 std::string DefaultCalibrationPath();
 
 /// "leg<n>.<hip|knee|ankle>" of joint index `joint` (0..17).

@@ -8,14 +8,14 @@ add_library(hexapod_sim_core STATIC sim_config.cpp servo.cpp sim_model.cpp simul
 target_include_directories(hexapod_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_sim_core PUBLIC hexapod_robot PkgConfig::ODE
   PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(hexapod_sim_core PRIVATE
-  HEXAPOD_DEFAULT_SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/sim.toml")
+hexapod_data(DESTINATION sim COMPONENT sim FILES config/sim.toml)
 
 add_library(hexapod_sim_lcm STATIC sim_lcm.cpp)
 target_link_libraries(hexapod_sim_lcm PUBLIC hexapod_sim_core hexapod_lcmtypes)
 
 add_executable(hexapod-sim main.cpp)
 target_link_libraries(hexapod-sim PRIVATE hexapod_sim_lcm hexapod_bus CLI11::CLI11)
+install(TARGETS hexapod-sim COMPONENT sim)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME sim_config_test SOURCES test/sim_config_test.cpp LIBS hexapod_sim_core)

@@ -4,8 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 
+#include "robot_model/data_files.h"
 #include "robot_model/toml_reader.h"
 
 namespace hexapod::sim {
@@ -84,10 +84,7 @@ SimConfig LoadSimConfig(const std::string& path) {
   return ParseSimConfig(ReadConfigFile(path, "sim config"), path);
 }
 
-std::string DefaultSimConfigPath() {
-  if (const char* env = std::getenv("HEXAPOD_SIM_CONFIG"); env && *env) return env;
-  return HEXAPOD_DEFAULT_SIM_CONFIG;
-}
+std::string DefaultSimConfigPath() { return DataFile("sim/sim.toml", "HEXAPOD_SIM_CONFIG"); }
 
 int PhysicsStepsPerControlPeriod(const RobotDescription& robot, const SimConfig& config) {
   const double ratio = config.physics_rate_hz / robot.gait.control_rate_hz;

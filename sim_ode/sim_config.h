@@ -71,8 +71,8 @@ SimConfig ParseSimConfig(std::string_view toml_text, std::string_view source);
 /// Reads a sim config file. Throws ConfigError (also when the file cannot be read).
 SimConfig LoadSimConfig(const std::string& path);
 
-/// The sim config read when none is given: $HEXAPOD_SIM_CONFIG if set, else the
-/// repository's sim_ode/config/sim.toml.
+/// The sim config read when none is given: $HEXAPOD_SIM_CONFIG if set, else the shipped
+/// share/hexapod/sim/sim.toml (sim_ode/config/sim.toml; robot_model/data_files.h).
 std::string DefaultSimConfigPath();
 
 /// Physics steps per control period (1 / gait.control_rate): physics_rate / control_rate

@@ -13,8 +13,23 @@ add_library(hexapod_teleop_core STATIC
 target_include_directories(hexapod_teleop_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_teleop_core PUBLIC hexapod_lcmtypes hexapod_command_script
   PRIVATE hexapod_robot)  # robot_model/toml_reader reads the mapping file
-target_compile_definitions(hexapod_teleop_core PRIVATE
-  HEXAPOD_TELEOP_DEFAULT_MAPPING="${CMAKE_CURRENT_SOURCE_DIR}/config/xbox360.toml")
+
+if(HEXAPOD_BUILD_TESTS)
+  hexapod_add_test(NAME command_script_test SOURCES test/command_script_test.cpp LIBS hexapod_command_script)
+  hexapod_add_test(NAME mapping_test SOURCES test/mapping_test.cpp LIBS hexapod_teleop_core)
+  hexapod_add_test(NAME keyboard_test SOURCES test/keyboard_test.cpp LIBS hexapod_teleop_core)
+  hexapod_add_test(NAME virtual_gamepad_script_test SOURCES test/virtual_gamepad_script_test.cpp
+    LIBS hexapod_teleop_core)
+  hexapod_add_test(NAME publish_schedule_test SOURCES test/publish_schedule_test.cpp
+    LIBS hexapod_teleop_core)
+  hexapod_add_test(NAME script_player_test SOURCES test/script_player_test.cpp
+    LIBS hexapod_teleop_core)
+endif()
+
+# The program, with SDL2, only in a build with the station (HEXAPOD_BUILD_STATION).
+if(NOT HEXAPOD_BUILD_STATION)
+  return()
+endif()
 
 # The SDL2 shell: game controllers, hot-plug, virtual joystick.
 add_library(hexapod_teleop_sdl STATIC sdl_gamepad.cpp)
@@ -27,17 +42,10 @@ target_link_libraries(hexapod_teleop_runners PUBLIC hexapod_teleop_sdl hexapod_t
 
 add_executable(hexapod-teleop main.cpp)
 target_link_libraries(hexapod-teleop PRIVATE hexapod_teleop_runners hexapod_robot)
+install(TARGETS hexapod-teleop COMPONENT station)
+hexapod_data(DESTINATION teleop COMPONENT station FILES config/xbox360.toml)
 
 if(HEXAPOD_BUILD_TESTS)
-  hexapod_add_test(NAME command_script_test SOURCES test/command_script_test.cpp LIBS hexapod_command_script)
-  hexapod_add_test(NAME mapping_test SOURCES test/mapping_test.cpp LIBS hexapod_teleop_core)
-  hexapod_add_test(NAME keyboard_test SOURCES test/keyboard_test.cpp LIBS hexapod_teleop_core)
-  hexapod_add_test(NAME virtual_gamepad_script_test SOURCES test/virtual_gamepad_script_test.cpp
-    LIBS hexapod_teleop_core)
-  hexapod_add_test(NAME publish_schedule_test SOURCES test/publish_schedule_test.cpp
-    LIBS hexapod_teleop_core)
-  hexapod_add_test(NAME script_player_test SOURCES test/script_player_test.cpp
-    LIBS hexapod_teleop_core)
   # The real binary over real udpm, in a private network namespace.
   hexapod_add_test(NAME teleop_process_test SOURCES test/teleop_process_test.cpp
     LIBS hexapod_teleop_core hexapod_bus SDL2::SDL2 util NETNS TIMEOUT 240)

@@ -1,8 +1,8 @@
 // Reading the mapping file (teleop/config/xbox360.toml) into a MappingConfig.
 
 #include <array>
-#include <cstdlib>
 
+#include "robot_model/data_files.h"
 #include "robot_model/toml_reader.h"
 #include "teleop/mapping.h"
 
@@ -79,8 +79,7 @@ MappingConfig LoadMappingConfig(const std::string& path) {
 }
 
 std::string DefaultMappingPath() {
-  if (const char* env = std::getenv("HEXAPOD_TELEOP_MAPPING"); env && *env) return env;
-  return HEXAPOD_TELEOP_DEFAULT_MAPPING;
+  return DataFile("teleop/xbox360.toml", "HEXAPOD_TELEOP_MAPPING");
 }
 
 }  // namespace hexapod::teleop

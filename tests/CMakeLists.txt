@@ -19,8 +19,15 @@ if(NOT HEXAPOD_SANITIZE)  # its children cap their address space, which ASan can
   target_compile_definitions(decode_guard_unguarded_test PRIVATE HEXAPOD_UNGUARDED_DECODE)
 endif()
 hexapod_add_test(NAME udpm_loopback_test SOURCES udpm_loopback_test.cpp LIBS hexapod_bus NETNS)
+if(HEXAPOD_BUILD_JAVA)
+  hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
+endif()
+
+# The tests below run every program: only in a build of the whole stack.
+if(NOT HEXAPOD_WHOLE_STACK)
+  return()
+endif()
 hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh TIMEOUT 300)
-hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
 
 # End to end: the real processes under hexapod-launch (issue 9).
 foreach(t mission restart stop swap)

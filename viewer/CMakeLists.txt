@@ -16,6 +16,7 @@ target_link_libraries(hexapod_viewer_image PUBLIC PkgConfig::LIBPNG)
 add_executable(hexapod-view main.cpp viewer_app.cpp viewer_lcm.cpp renderer.cpp text_renderer.cpp)
 target_link_libraries(hexapod-view PRIVATE hexapod_viewer_core hexapod_viewer_image hexapod_bus
   CLI11::CLI11 SDL2::SDL2 PkgConfig::SDL2_TTF OpenGL::GL OpenGL::GLU)
+install(TARGETS hexapod-view COMPONENT station)
 
 # Puts the robot into a preview pose through HEXAPOD_JOINT_CMD (for make_pictures.sh).
 add_executable(hexapod-pose-cmd pose_cmd_main.cpp)
@@ -42,5 +43,7 @@ if(HEXAPOD_BUILD_TESTS)
     LIBS hexapod_viewer_core hexapod_bus NETNS TIMEOUT 60)
   add_dependencies(pose_cmd_test hexapod-pose-cmd)
   # The player drives the real controller and simulator (lockstep) into a tilt.
-  hexapod_add_script_test(NAME teleop_play_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/teleop_play_test.sh TIMEOUT 180)
+  if(HEXAPOD_BUILD_SIM)
+    hexapod_add_script_test(NAME teleop_play_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/teleop_play_test.sh TIMEOUT 180)
+  endif()
 endif()

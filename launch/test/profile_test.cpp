@@ -63,6 +63,33 @@ TEST(ProfileTest, AVariableTheProfileDoesNotHaveIsRefused) {
   EXPECT_EQ(ErrorOf(kProfile, {{"speed", "1"}}), "");
 }
 
+TEST(ProfileTest, BuiltinsFillCommandsAndVariableDefaults) {
+  constexpr const char* kText = R"(
+[vars]
+script = "{data_dir}/missions/demo.txt"
+[[process]]
+name = "teleop"
+command = ["hexapod-teleop", "--script", "{script}", "--config", "{data_dir}/config/x.toml"]
+)";
+  const std::map<std::string, std::string> builtins = {{"data_dir", "/usr/share/hexapod"}};
+  Profile p = ParseProfile(kText, "p.toml", {}, builtins);
+  EXPECT_EQ(p.processes[0].command,
+            (std::vector<std::string>{"hexapod-teleop", "--script",
+                                      "/usr/share/hexapod/missions/demo.txt", "--config",
+                                      "/usr/share/hexapod/config/x.toml"}));
+  // --var replaces the default whole; a builtin is not a --var variable.
+  p = ParseProfile(kText, "p.toml", {{"script", "m.txt"}}, builtins);
+  EXPECT_EQ(p.processes[0].command[2], "m.txt");
+  try {
+    ParseProfile(kText, "p.toml", {{"data_dir", "/x"}}, builtins);
+    ADD_FAILURE() << "--var data_dir accepted";
+  } catch (const ProfileError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("(it has: script)"));
+  }
+  // Without the builtin the placeholder is undefined.
+  EXPECT_THAT(ErrorOf(kText, {}), ::testing::HasSubstr("undefined variable {data_dir}"));
+}
+
 TEST(ProfileTest, PublishersStopBeforeTheLogger) {
   Profile p = ParseProfile(kProfile, "p.toml", {{"speed", "1"}});
   EXPECT_EQ(StopOrder(p), (std::vector<size_t>{2, 1, 0}));

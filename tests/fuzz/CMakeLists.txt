@@ -13,6 +13,9 @@ hexapod_add_test(NAME fuzz_mutator_test SOURCES test/mutator_test.cpp
 
 # The short version of the fuzz benchmark: every subscriber of the stack under the boundary
 # sweep and 20,000 random mutations per channel, with both clocks.
+if(NOT HEXAPOD_WHOLE_STACK)
+  return()
+endif()
 foreach(clock wall lockstep)
   hexapod_add_script_test(NAME fuzz_stack_${clock}_test
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_stack.sh --clock ${clock} --count 20000 TIMEOUT 240)
