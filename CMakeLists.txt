@@ -105,5 +105,6 @@ if(HEXAPOD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# `cmake --install build [--prefix DIR]`: each part installs its programs and data with the
-# component of its package.
+# `cmake --install build [--prefix DIR]` and the Debian packages (`cpack` in the build tree):
+# each part installs its programs and data with the component of its package.
+include(cmake/HexapodPackaging.cmake)
