@@ -4,6 +4,7 @@
 //   hexapod-kin jacobian LEG T1 T2 T3  d foot / d theta (3x3)
 //   hexapod-kin ik LEG X Y Z           closed-form inverse (knee-up branch)
 //   hexapod-kin geometry               link lengths, joint limits, home and rest poses
+//   hexapod-kin urdf                   the description as URDF (XML, not JSON) on stdout
 //
 // LEG is the paper's leg number 1..6; angles in radians, positions in metres.
 
@@ -17,6 +18,7 @@
 #include "bus/flags.h"
 #include "robot_model/description.h"
 #include "robot_model/kinematics.h"
+#include "robot_model/urdf.h"
 
 namespace {
 
@@ -36,7 +38,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "hexapod-kin: forward kinematics, Jacobian, inverse kinematics and geometry of the robot "
       "description (the paper's Table I, corrected last row). JSON on stdout. LEG is 1..6 (leg 1 "
-      "points along +x), angles in radians, positions in metres in the centre frame."};
+      "points along +x), angles in radians, positions in metres in the centre frame. `urdf` "
+      "prints the description as URDF instead: hexapod-kin urdf > tigerbug.urdf"};
   app.require_subcommand(1);
   std::string config = hexapod::DefaultConfigPath();
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
@@ -52,6 +55,10 @@ int main(int argc, char** argv) {
       "joint angles for a foot position X Y Z (m); reachable=false if out of reach or limits");
   auto* geo = app.add_subcommand(
       "geometry", "link lengths L1..L6 (m), joint limits, home and rest joint angles (rad)");
+  auto* urdf = app.add_subcommand(
+      "urdf",
+      "the description as URDF (links, joints, limits, masses, inertias, collision and visual "
+      "shapes) for RViz, Gazebo, MuJoCo; joint values are Theta1..3 of Table I");
   for (auto* sub : {fk, jac, ik}) {
     sub->add_option("LEG", leg, "leg number 1..6")->required()->check(hexapod::bus::FiniteRange(1, 6));
     sub->add_option("VALUES", values, sub == ik ? "X Y Z (m)" : "T1 T2 T3 (rad)")
@@ -72,6 +79,10 @@ int main(int argc, char** argv) {
   } catch (const hexapod::ConfigError& e) {
     std::cerr << "hexapod-kin: " << e.what() << "\n";
     return 2;
+  }
+  if (urdf->parsed()) {
+    std::cout << hexapod::RobotUrdf(robot);
+    return 0;
   }
   const hexapod::LegKinematics kin(robot, leg - 1);
   // The joints of T1 T2 T3 that lie outside the description's limits (FK is still computed:

@@ -13,8 +13,10 @@ packages=(
   libeigen3-dev libode-dev libsdl2-dev
   # config files, command lines, JSON, serial ports
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libserial-dev
-  # tests and benchmarks (orocos-kdl is only the benchmark's comparison)
+  # tests and benchmarks (orocos-kdl: the benchmark's comparison and the URDF's FK in
+  # urdf_test; urdfdom: check_urdf and the URDF parser there)
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev liborocos-kdl-dev
+  liburdfdom-dev liburdfdom-tools
   # plots, private network namespaces for the tests, the viewer's off-screen X server
   gnuplot-nox iproute2 util-linux procps xvfb xauth libgl-dev libglu1-mesa-dev
   # the viewer's overlay text and PNG screenshots
