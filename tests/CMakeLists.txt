@@ -33,3 +33,12 @@ hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flag
 foreach(t mission restart stop swap)
   hexapod_add_script_test(NAME e2e_${t}_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}_test.sh TIMEOUT 180)
 endforeach()
+
+# Packages: the Debian packages built, extracted into a fresh root and run from there with the
+# trees hidden; a robot-only configure that sees no SDL2, OpenGL, ODE or Java (tests/packaging).
+if(HEXAPOD_BUILD_JAVA)
+  hexapod_add_script_test(NAME package_test
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/package_test.sh ${CMAKE_CPACK_COMMAND} TIMEOUT 300)
+endif()
+hexapod_add_script_test(NAME robot_only_configure_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/robot_only_test.sh ${CMAKE_COMMAND} TIMEOUT 120)
