@@ -31,9 +31,10 @@ void Emit(const std::string& name, const std::string& line) {
 
 int main(int argc, char** argv) {
   using namespace hexapod::launch;
-  CLI::App app{"hexapod-launch: start the processes of a machine role (share/hexapod/profiles/*.toml), "
-               "prefix their output, restart crashed ones with back-off, stop them in order on "
-               "Ctrl-C/SIGTERM (publishers first, loggers last)."};
+  CLI::App app{
+      "hexapod-launch: start the processes of a machine role (share/hexapod/profiles/*.toml), "
+      "prefix their output, restart crashed ones with back-off, stop them in order on "
+      "Ctrl-C/SIGTERM (publishers first, loggers last)."};
   std::string profile_arg, lcm_url, profiles_dir = hexapod::DataFile("profiles");
   std::vector<std::string> var_args;
   bool dry_run = false;

@@ -75,8 +75,8 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
   Profile p;
   p.description = root["description"].value_or(std::string());
   std::map<std::string, std::string> vars = builtins;
-  std::set<std::string> known;  // the profile's [vars] and every {placeholder} it uses
-  std::set<std::string> builtins_used;  // (not needed: builtins are not --var variables)
+  std::set<std::string> known;          // the profile's [vars] and every {placeholder} it uses
+  std::set<std::string> builtins_used;  // in [vars] defaults: not --var variables
   if (const toml::table* vt = root["vars"].as_table()) {
     for (const auto& [k, v] : *vt) {
       const std::string key = "vars." + std::string(k.str());

@@ -59,7 +59,7 @@ void Inertial(std::ostringstream& os, const Origin& at, double mass, double ixx,
 // Opens a link that is a capsule from its frame's origin along +x for `length`: its inertia
 // about the middle, its shape as a cylinder and two end spheres. The caller closes it.
 void OpenCapsuleLink(std::ostringstream& os, const std::string& name, const LinkDescription& link,
-                 double length) {
+                     double length) {
   const CapsuleInertia in = CapsuleInertiaOf(link.mass_kg, link.radius_m, length);
   os << "  <link name=\"" << name << "\">\n";
   Inertial(os, {.x = length / 2}, link.mass_kg, in.axial, in.transverse, in.transverse);
@@ -122,7 +122,7 @@ void Leg(std::ostringstream& os, const RobotDescription& robot, int leg) {
 
 CapsuleInertia CapsuleInertiaOf(double mass_kg, double radius_m, double length_m) {
   const double r = radius_m, l = length_m;
-  const double cylinder = std::numbers::pi * r * r * l;        // volumes
+  const double cylinder = std::numbers::pi * r * r * l;          // volumes
   const double caps = 4.0 / 3.0 * std::numbers::pi * r * r * r;  // both half-spheres
   const double density = mass_kg / (cylinder + caps);
   const double m1 = cylinder * density, m2 = caps * density;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,7 +18,6 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 
 #include "robot_model/description.h"
 #include "robot_model/kinematics.h"
@@ -63,9 +63,10 @@ void AddChildren(const urdf::LinkConstSharedPtr& link, KDL::Tree* tree) {
     const urdf::JointSharedPtr& j = child->parent_joint;
     const KDL::Frame origin = ToKdl(j->parent_to_joint_origin_transform);
     const KDL::Vector axis(j->axis.x, j->axis.y, j->axis.z);
-    const KDL::Joint joint = j->type == urdf::Joint::FIXED
-                                 ? KDL::Joint(j->name, KDL::Joint::None)
-                                 : KDL::Joint(j->name, origin.p, origin.M * axis, KDL::Joint::RotAxis);
+    const KDL::Joint joint =
+        j->type == urdf::Joint::FIXED
+            ? KDL::Joint(j->name, KDL::Joint::None)
+            : KDL::Joint(j->name, origin.p, origin.M * axis, KDL::Joint::RotAxis);
     ASSERT_TRUE(tree->addSegment(KDL::Segment(child->name, joint, origin), link->name));
     AddChildren(child, tree);
   }

@@ -29,7 +29,8 @@ done
   "hexapod-common hexapod-dev hexapod-robot hexapod-sim hexapod-station " ] || fail "not the five packages"
 
 # Each package's programs, exactly.
-programs() { dpkg-deb -c "$work"/debs/"$1"_*.deb | awk '{ print $6 }' | sed -n 's|^\./usr/bin/\(..*\)|\1|p' | sort | tr '\n' ' '; }
+for d in "${debs[@]}"; do dpkg-deb -c "$d" | awk '{ print $6 }' >"$d.files"; done
+programs() { sed -n 's|^\./usr/bin/\(..*\)|\1|p' "$work"/debs/"$1"_*.deb.files | sort | tr '\n' ' '; }
 expect_programs() {
   [ "$(programs "$1")" = "$2" ] || fail "$1 holds the programs '$(programs "$1")', expected '$2'"
 }
@@ -38,7 +39,7 @@ expect_programs hexapod-robot "hexapod-gait hexapod-gait-offline hexapod-servo h
 expect_programs hexapod-sim "hexapod-sim "
 expect_programs hexapod-station "hexapod-spy hexapod-teleop hexapod-view "
 expect_programs hexapod-dev ""
-dpkg-deb -c "$work"/debs/hexapod-robot_*.deb | grep -q '/usr/lib/systemd/system/hexapod-robot.service$' ||
+grep -q '^\./usr/lib/systemd/system/hexapod-robot.service$' "$work"/debs/hexapod-robot_*.deb.files ||
   fail "hexapod-robot has no systemd unit"
 
 # A robot computer gets no simulator, graphics or Java libraries.

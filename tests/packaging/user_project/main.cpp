@@ -1,13 +1,12 @@
 // hexapod_listen [SECONDS]: waits for the gait controller's settings on the bus and prints the
 // robot description it runs with and its control rate. Exits 1 if none comes in time.
 
-#include <lcm/lcm-cpp.hpp>
+#include <hexapod/channels.h>
 
 #include <cstdlib>
-#include <iostream>
-
-#include <hexapod/channels.h>
 #include <hexapod/gait_config_t.hpp>
+#include <iostream>
+#include <lcm/lcm-cpp.hpp>
 
 namespace {
 
