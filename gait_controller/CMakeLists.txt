@@ -6,6 +6,7 @@ add_library(hexapod_gait_core SHARED gait_table.cpp body_motion.cpp diff_ik.cpp 
   controller_config.cpp input_guard.cpp controller.cpp)
 target_include_directories(hexapod_gait_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_gait_core PUBLIC hexapod_robot Eigen3::Eigen)
+install(TARGETS hexapod_gait_core LIBRARY DESTINATION ${HEXAPOD_INSTALL_LIBDIR} COMPONENT common)
 
 # The translator between the controller's structs and the bus messages.
 add_library(hexapod_controller_lcm STATIC controller_lcm.cpp)
@@ -31,6 +32,8 @@ add_executable(hexapod-kin kin_main.cpp)
 target_link_libraries(hexapod-kin PRIVATE hexapod_robot hexapod_flags nlohmann_json::nlohmann_json)
 add_executable(hexapod-gait-offline gait_offline_main.cpp)
 target_link_libraries(hexapod-gait-offline PRIVATE hexapod_gait_offline hexapod_controller_flags)
+install(TARGETS hexapod-kin COMPONENT common)
+install(TARGETS hexapod-gait-offline COMPONENT robot)
 add_executable(hexapod-gait-drift bench/gait_drift.cpp)
 target_link_libraries(hexapod-gait-drift PRIVATE hexapod_controller_lcm hexapod_flags)
 
@@ -49,6 +52,7 @@ endif()
 
 add_executable(hexapod-gait gait_main.cpp)
 target_link_libraries(hexapod-gait PRIVATE hexapod_controller_flags hexapod_bus)
+install(TARGETS hexapod-gait COMPONENT robot)
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME gait_main_test SOURCES test/gait_main_test.cpp LIBS hexapod_bus hexapod_robot
                    hexapod_test_support NETNS TIMEOUT 120)

@@ -19,11 +19,27 @@ if(NOT HEXAPOD_SANITIZE)  # its children cap their address space, which ASan can
   target_compile_definitions(decode_guard_unguarded_test PRIVATE HEXAPOD_UNGUARDED_DECODE)
 endif()
 hexapod_add_test(NAME udpm_loopback_test SOURCES udpm_loopback_test.cpp LIBS hexapod_bus NETNS)
-hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh TIMEOUT 300)
 hexapod_add_script_test(NAME tree_hygiene_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_hygiene_test.sh TIMEOUT 60)
-hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
+if(HEXAPOD_BUILD_JAVA)
+  hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
+endif()
+
+# The tests below run every program: only in a build of the whole stack.
+if(NOT HEXAPOD_WHOLE_STACK)
+  return()
+endif()
+hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh TIMEOUT 300)
 
 # End to end: the real processes under hexapod-launch 
 foreach(t mission restart stop swap)
   hexapod_add_script_test(NAME e2e_${t}_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}_test.sh TIMEOUT 180)
 endforeach()
+
+# Packages: the Debian packages built, extracted into a fresh root and run from there with the
+# trees hidden; a robot-only configure that sees no SDL2, OpenGL, ODE or Java (tests/packaging).
+if(HEXAPOD_BUILD_JAVA)
+  hexapod_add_script_test(NAME package_test
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/package_test.sh ${CMAKE_CPACK_COMMAND} TIMEOUT 300)
+endif()
+hexapod_add_script_test(NAME robot_only_configure_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/robot_only_test.sh ${CMAKE_COMMAND} TIMEOUT 120)

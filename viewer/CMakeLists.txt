@@ -16,6 +16,7 @@ target_link_libraries(hexapod_viewer_image PUBLIC PkgConfig::LIBPNG)
 add_executable(hexapod-view main.cpp viewer_app.cpp viewer_lcm.cpp renderer.cpp text_renderer.cpp)
 target_link_libraries(hexapod-view PRIVATE hexapod_viewer_core hexapod_viewer_image hexapod_bus
   CLI11::CLI11 SDL2::SDL2 PkgConfig::SDL2_TTF OpenGL::GL OpenGL::GLU)
+install(TARGETS hexapod-view COMPONENT station)
 
 # Puts the robot into a preview pose through HEXAPOD_JOINT_CMD (a documentation tool).
 add_executable(hexapod-pose-cmd pose_cmd_main.cpp)
