@@ -163,10 +163,12 @@ int Run(const Options& opt) {
                               {"state", s->state},
                               {"fault_latched", static_cast<bool>(s->fault_latched)}};
   }
-  std::printf("%s\n", report.dump(2).c_str());
+  // Forged statuses on the fuzzed channel may carry any bytes in their strings.
+  constexpr auto kReplace = nlohmann::json::error_handler_t::replace;
+  std::printf("%s\n", report.dump(2, ' ', false, kReplace).c_str());
   if (!opt.json_path.empty()) {
     std::ofstream out(opt.json_path);
-    out << report.dump() << "\n";
+    out << report.dump(-1, ' ', false, kReplace) << "\n";
     if (!out) {
       std::fprintf(stderr, "hexapod-bus-fuzz: cannot write %s\n", opt.json_path.c_str());
       return 1;
