@@ -4,14 +4,23 @@ add_library(hexapod_flags STATIC flags.cpp)
 target_include_directories(hexapod_flags PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_flags PUBLIC CLI11::CLI11)
 
-add_library(hexapod_bus SHARED lcm_shell.cpp)
+add_library(hexapod_bus SHARED lcm_shell.cpp auth.cpp command_gate.cpp)
 target_include_directories(hexapod_bus PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_flags)
+target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_flags
+  PRIVATE PkgConfig::SODIUM)
 install(TARGETS hexapod_bus LIBRARY DESTINATION ${HEXAPOD_INSTALL_LIBDIR} COMPONENT common)
+add_executable(hexapod-key key_main.cpp)
+target_link_libraries(hexapod-key PRIVATE hexapod_bus)
+install(TARGETS hexapod-key COMPONENT common)
 # The channel names, for programs of other people that talk to the robot (hexapod-dev).
 install(FILES channels.h DESTINATION include/hexapod COMPONENT dev)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME bus_sim_clock_test SOURCES test/sim_clock_test.cpp LIBS hexapod_lcmtypes)
   target_include_directories(bus_sim_clock_test PRIVATE ${PROJECT_SOURCE_DIR})
+  hexapod_add_test(NAME bus_controller_lock_test SOURCES test/controller_lock_test.cpp)
+  target_include_directories(bus_controller_lock_test PRIVATE ${PROJECT_SOURCE_DIR})
+  hexapod_add_test(NAME bus_auth_test SOURCES test/auth_test.cpp LIBS hexapod_bus hexapod_test_support)
+  hexapod_add_test(NAME bus_command_gate_test SOURCES test/command_gate_test.cpp
+    LIBS hexapod_bus hexapod_test_support)
 endif()

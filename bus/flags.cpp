@@ -1,4 +1,5 @@
 #include "bus/flags.h"
+#include "bus/robot_channels.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -55,6 +56,37 @@ CLI::Option* AddLcmUrlFlag(CLI::App& app, std::string* url) {
   return app.add_option("--lcm-url", *url,
                         "LCM URL, e.g. udpm://239.255.76.67:7667?ttl=0 (default: $LCM_DEFAULT_URL, "
                         "else LCM's own default)");
+}
+
+void AddBusFlags(CLI::App& app, BusFlags* f) {
+  AddLcmUrlFlag(app, &f->lcm_url);
+  app.add_option("--robot", f->robot,
+                 "the robot's name: its channels are NAME/HEXAPOD_... (default: none, the bare "
+                 "HEXAPOD_... names); robots with different names never see each other's "
+                 "messages")
+      ->check([](const std::string& name) {
+        return IsValidRobotName(name) ? std::string()
+                                      : std::string("a robot name is 1 to 32 of a-z, 0-9, '_' "
+                                                    "and '-'");
+      });
+}
+
+void AddAuthFlags(CLI::App& app, BusFlags* f) {
+  app.add_option("--key", f->key_path,
+                 "key file (hexapod-key new): sign the commands this process sends and verify "
+                 "those it receives");
+  app.add_option("--auth", f->auth,
+                 "required: refuse unsigned or badly signed commands (and a missing key stops "
+                 "the start-up); off: neither sign nor verify (default: required with --key, "
+                 "else off)")
+      ->check(CLI::IsMember({"required", "off"}));
+}
+
+void AddTakeoverFlag(CLI::App& app, BusFlags* f) {
+  app.add_option("--takeover", f->takeover_s,
+                 "seconds the controller followed must be silent before another may take over")
+      ->check(FiniteRange(0.02, 60.0))
+      ->capture_default_str();
 }
 
 std::optional<int> ParseFlags(CLI::App& app, int argc, const char* const* argv) {

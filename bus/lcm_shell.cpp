@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <random>
 
 namespace hexapod::bus {
 namespace {
@@ -26,6 +27,12 @@ lcm::LCM* OpenLcm(const std::string& url) {
 int64_t WallTimeMicros() {
   using namespace std::chrono;
   return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+int64_t RandomId() {
+  std::random_device rd;
+  const uint64_t v = (uint64_t{rd()} << 32) ^ rd();
+  return static_cast<int64_t>((v >> 1) | 1);  // positive, never 0
 }
 
 int64_t MonotonicMicros() {

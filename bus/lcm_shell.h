@@ -22,6 +22,9 @@ int64_t WallTimeMicros();
 /// Monotonic time in microseconds (for pacing loops; never put in a message).
 int64_t MonotonicMicros();
 
+/// A random id (> 0) for this process's run: a controller's id, drawn at start.
+int64_t RandomId();
+
 /// Decodes a received LCM message of type T without trusting the bytes (bus/decode.h).
 template <typename T>
 DecodeStatus SafeDecode(const lcm::ReceiveBuffer* rbuf, T* msg) {

@@ -30,6 +30,12 @@ int64_t Controller::reject_total() const {
 
 void Controller::CountReject(const std::string& reason) { ++rejects_[reason]; }
 
+void Controller::OnJointCommandHeard(int64_t controller_id) {
+  if (controller_id == config_.controller_id) return;
+  other_controller_id_ = controller_id;
+  ++other_controller_commands_;
+}
+
 void Controller::ReleaseLock() {
   holder_.clear();
   holder_seq_.Forget();
@@ -155,6 +161,7 @@ JointTargets Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
 
   JointTargets out;
   out.utime = utime;
+  out.controller_id = config_.controller_id;
   out.tick = tick;
   out.period_s = 1.0 / config_.core.control_rate_hz;
   out.teleop_seq = have_recorded_ ? recorded_.seq : -1;
@@ -270,6 +277,9 @@ ControllerStatus Controller::Status() const {
   ControllerStatus s;
   s.utime = last_utime_;
   s.tick = last_tick_;
+  s.controller_id = config_.controller_id;
+  s.other_controller_id = other_controller_id_;
+  s.other_controller_commands = other_controller_commands_;
   if (estop_) {
     s.mode = ReportedMode::kEstop;
   } else {

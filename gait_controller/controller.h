@@ -47,6 +47,9 @@ class Controller {
   void OnImu(const ImuMeasurement& m);
   /// Counts a rejected input the shell saw (e.g. "teleop_malformed": it did not decode).
   void CountReject(const std::string& reason);
+  /// A joint command heard on the bus, by its controller's id: another controller's is a
+  /// conflict (the backends follow only one), reported in the status.
+  void OnJointCommandHeard(int64_t controller_id);
 
   /// One control tick. `tick` increases by one per call (the caller's clock), `utime` goes
   /// into the outputs (wall or sim time, microseconds), `state_tick` is the tick of the
@@ -116,6 +119,8 @@ class Controller {
 
   LegJointArray last_cmd_{};
   std::map<std::string, int64_t> rejects_;
+  int64_t other_controller_id_ = 0;
+  int64_t other_controller_commands_ = 0;
 };
 
 }  // namespace hexapod::gait

@@ -40,6 +40,7 @@ void ControllerConfig::Validate() const {
   core.Validate();
   if (deadman_ticks < 1) throw std::invalid_argument("deadman timeout must be at least one tick");
   if (startup_window_ticks < 0) throw std::invalid_argument("start-up window must be >= 0 ticks");
+  if (controller_id == 0) throw std::invalid_argument("controller id 0 is no controller's");
   for (double v : {standing_tolerance_rad, resume_tolerance_rad, sane_walk_m, sane_speed_m_s,
                    sane_rate_rad_s, sane_length_m})
     if (!(std::isfinite(v) && v >= 0))

@@ -13,6 +13,9 @@ struct ControllerConfig {
   int deadman_ticks = 25;         // teleop stale after this many ticks without a new seq (>= 1)
   int startup_window_ticks = 25;  // wait this long for a measured joint state (>= 0)
   bool auto_stand = false;        // stand up as soon as started, without a request
+  /// This controller's id in its joint commands (joint_cmd_t.controller_id): random per start
+  /// (the shell draws it), taken from the log in replay. Never 0.
+  int64_t controller_id = 1;
   /// Measured pose within this of home at start-up: start standing (rad).
   double standing_tolerance_rad = 0.05;
   /// After an e-stop reset, resume where it stopped if the measured pose is within this of

@@ -62,6 +62,7 @@ struct ImuMeasurement {
 /// The joint targets of one tick, with the inputs that produced them (for replay).
 struct JointTargets {
   int64_t utime = 0;
+  int64_t controller_id = 0;  // ControllerConfig::controller_id
   int64_t tick = 0;
   double period_s = 0;
   int64_t teleop_seq = -1;  // the teleop message in force, -1 when none
@@ -83,6 +84,9 @@ enum class ReportedMode : int8_t {
 struct ControllerStatus {
   int64_t utime = 0;
   int64_t tick = 0;
+  int64_t controller_id = 0;
+  int64_t other_controller_id = 0;        // another controller heard on the bus, 0 none
+  int64_t other_controller_commands = 0;  // its commands heard since start
   ReportedMode mode = ReportedMode::kResting;
   std::string gait_name;
   int32_t phase = 0, num_phases = 0, k = 0, k_max = 0;

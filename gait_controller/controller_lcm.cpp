@@ -58,6 +58,7 @@ ImuMeasurement FromLcm(const imu_t& m) {
 joint_cmd_t ToLcm(const JointTargets& t) {
   joint_cmd_t m{};
   m.utime = t.utime;
+  m.controller_id = t.controller_id;
   m.tick = t.tick;
   m.period_s = t.period_s;
   m.teleop_seq = t.teleop_seq;
@@ -75,6 +76,9 @@ gait_status_t ToLcm(const ControllerStatus& s) {
   gait_status_t m{};
   m.utime = s.utime;
   m.tick = s.tick;
+  m.controller_id = s.controller_id;
+  m.other_controller_id = s.other_controller_id;
+  m.other_controller_commands = s.other_controller_commands;
   m.mode = static_cast<int8_t>(s.mode);
   m.gait_name = s.gait_name;
   m.phase = s.phase;

@@ -34,6 +34,7 @@ class ControllerLcm {
   void OnJointState(const joint_state_t& m) { core_.OnJointState(FromLcm(m)); }
   void OnImu(const imu_t& m) { core_.OnImu(FromLcm(m)); }
   void CountReject(const std::string& reason) { core_.CountReject(reason); }
+  void OnJointCommandHeard(const joint_cmd_t& m) { core_.OnJointCommandHeard(m.controller_id); }
   joint_cmd_t Tick(int64_t tick, int64_t utime, int64_t state_tick = -1) {
     return ToLcm(core_.Tick(tick, utime, state_tick));
   }

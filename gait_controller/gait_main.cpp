@@ -1,7 +1,8 @@
 // hexapod-gait: the gait controller process. Subscribes HEXAPOD_TELEOP, HEXAPOD_JOINT_STATE
 // and HEXAPOD_IMU; publishes HEXAPOD_JOINT_CMD and HEXAPOD_GAIT_STATUS once per tick, and its
 // settings on HEXAPOD_GAIT_CONFIG at the first tick and then once a second (for replay).
-// All logic is in Controller (controller.h); this file parses flags, wires LCM and loops:
+// With a key, teleop commands must be signed and joint commands are (bus/auth.h). All logic
+// is in Controller (controller.h); this file parses flags, wires LCM and loops:
 //   wall clock (default): its own fixed-rate timer (bus::Pacer), utime = wall time;
 //   --lockstep: one tick per next simulator state (bus::SimClock), with state_tick = that
 //               state's tick and utime = its sim time.
@@ -9,14 +10,18 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "bus/bus_auth.h"
 #include "bus/channels.h"
 #include "bus/flags.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
+#include "bus/robot_channels.h"
 #include "bus/sim_clock.h"
 #include "gait_controller/controller.h"
 #include "gait_controller/controller_flags.h"
@@ -28,9 +33,31 @@ using namespace hexapod;
 
 class Shell {
  public:
-  Shell(lcm::LCM& lcm, gait::ControllerLcm& controller, gait_config_t config, bool lockstep)
-      : lcm_(lcm), controller_(controller), config_(std::move(config)), lockstep_(lockstep) {
+  Shell(lcm::LCM& lcm, gait::ControllerLcm& controller, gait_config_t config, bool lockstep,
+        const bus::RobotChannels& channels, const bus::BusAuth& auth)
+      : lcm_(lcm),
+        controller_(controller),
+        config_(std::move(config)),
+        lockstep_(lockstep),
+        ch_(channels) {
     config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
+    if (auth.key) {
+      signer_.emplace(*auth.key, bus::WallTimeMicros());
+      verifier_.emplace(*auth.key, bus::kAuthWindowUs);
+    }
+  }
+
+  // A teleop command: verified when signatures are required, then to the controller.
+  void OnTeleop(const teleop_cmd_t& m) {
+    if (verifier_) {
+      const bus::AuthVerdict v =
+          verifier_->Verify(m, ch_(channels::kTeleop), m.sender, bus::WallTimeMicros());
+      if (v != bus::AuthVerdict::kOk) {
+        controller_.CountReject(std::string("teleop_auth_") + bus::AuthVerdictName(v));
+        return;
+      }
+    }
+    controller_.OnTeleop(m);
   }
 
   // Undecodable messages are counted by the controller, per channel and reason.
@@ -57,15 +84,18 @@ class Shell {
   }
 
   void Tick(int64_t utime, int64_t state_tick = -1) {
-    const joint_cmd_t cmd = controller_.Tick(tick_++, utime, state_tick);
+    joint_cmd_t cmd = controller_.Tick(tick_++, utime, state_tick);
     if (cmd.tick % config_every_ == 0) {  // before the command, so a log has it first
       config_.utime = cmd.utime;
       config_.tick = cmd.tick;
-      lcm_.publish(channels::kGaitConfig, &config_);
+      lcm_.publish(ch_(channels::kGaitConfig), &config_);
     }
-    if (controller_.started()) lcm_.publish(channels::kJointCmd, &cmd);
+    if (controller_.started()) {
+      if (signer_) signer_->Sign(&cmd, ch_(channels::kJointCmd), bus::WallTimeMicros());
+      lcm_.publish(ch_(channels::kJointCmd), &cmd);
+    }
     const gait_status_t status = controller_.Status();
-    lcm_.publish(channels::kGaitStatus, &status);
+    lcm_.publish(ch_(channels::kGaitStatus), &status);
   }
 
   int64_t ticks() const { return tick_; }
@@ -78,6 +108,9 @@ class Shell {
   int64_t config_every_;  // ticks: once a second
   int64_t tick_ = 0;
   bus::SimClock sim_clock_;  // lockstep only
+  const bus::RobotChannels& ch_;
+  std::optional<bus::Signer> signer_;
+  std::optional<bus::Verifier> verifier_;
 };
 
 }  // namespace
@@ -89,25 +122,43 @@ int main(int argc, char** argv) {
       "pair/tripod/wave gaits), and publishes HEXAPOD_GAIT_STATUS every tick. Safe against bad "
       "input: deadman, one driver at a time, e-stop, validation with reject counters. See "
       "gait_controller/README.md."};
-  std::string lcm_url, config = DefaultConfigPath();
+  std::string config = DefaultConfigPath();
   bool lockstep = false;
+  std::string controller_id_hex;
   gait::ControllerFlags flags;
-  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
+  bus::BusFlags bus_flags;
+  bus::AddBusFlags(app, &bus_flags);
+  bus::AddAuthFlags(app, &bus_flags);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   app.add_flag("--lockstep", lockstep,
                "tick once per next HEXAPOD_JOINT_STATE from the simulator (source SIM) instead "
                "of the wall clock");
+  app.add_option("--controller-id", controller_id_hex,
+                 "this controller's id in joint_cmd_t, hexadecimal, non-zero (default: random "
+                 "per start; give one to make two lockstep runs byte-identical)")
+      ->check([](const std::string& s) {
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(s.c_str(), &end, 16);
+        return (s.empty() || *end != '\0' || v == 0 || s.size() > 16)
+                   ? std::string("a non-zero hexadecimal id of at most 16 digits")
+                   : std::string();
+      });
   gait::AddControllerFlags(app, &flags);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::unique_ptr<lcm::LCM> lcm;
   std::unique_ptr<gait::ControllerLcm> controller;
+  bus::BusAuth auth;
   try {
     const RobotDescription robot = gait::WithRate(LoadRobotDescription(config), flags);
     gait::ControllerConfig cfg = gait::ControllerConfig::FromDescription(robot);
     gait::ApplyControllerFlags(app, flags, /*only_given=*/false, &cfg);
+    cfg.controller_id = controller_id_hex.empty()
+                            ? bus::RandomId()
+                            : static_cast<int64_t>(std::strtoull(controller_id_hex.c_str(), nullptr, 16));
     controller = std::make_unique<gait::ControllerLcm>(robot, cfg);
-    lcm.reset(bus::OpenLcm(lcm_url));
+    auth = bus::ResolveAuth(bus_flags);
+    lcm.reset(bus::OpenLcm(bus_flags.lcm_url));
   } catch (const std::exception& e) {
     std::cerr << "hexapod-gait: " << e.what() << "\n";
     return 2;
@@ -117,19 +168,29 @@ int main(int argc, char** argv) {
   config_msg.description_path = config;
   config_msg.description_hash = FileHash(config);
   config_msg.lockstep = lockstep;
-  Shell shell(*lcm, *controller, config_msg, lockstep);
+  config_msg.auth_required = auth.required();
+  config_msg.auth_key_id = auth.key_id();
+  const bus::RobotChannels ch(bus_flags.robot);
+  Shell shell(*lcm, *controller, config_msg, lockstep, ch, auth);
   bus::Inbox<teleop_cmd_t> teleop(
-      *lcm, channels::kTeleop, [&](const teleop_cmd_t& m) { controller->OnTeleop(m); },
+      *lcm, ch(channels::kTeleop), [&](const teleop_cmd_t& m) { shell.OnTeleop(m); },
       shell.RejectAs("teleop"));
   bus::Inbox<joint_state_t> states(
-      *lcm, channels::kJointState, [&](const joint_state_t& m) { shell.OnJointState(m); },
+      *lcm, ch(channels::kJointState), [&](const joint_state_t& m) { shell.OnJointState(m); },
       shell.RejectAs("joint_state"));
   bus::Inbox<imu_t> imu(
-      *lcm, channels::kImu, [&](const imu_t& m) { controller->OnImu(m); }, shell.RejectAs("imu"));
+      *lcm, ch(channels::kImu), [&](const imu_t& m) { controller->OnImu(m); },
+      shell.RejectAs("imu"));
+  // Other controllers' commands: a conflict the status reports (its own come back too).
+  bus::Inbox<joint_cmd_t> heard(*lcm, ch(channels::kJointCmd),
+                                [&](const joint_cmd_t& m) { controller->OnJointCommandHeard(m); });
   bus::InstallStopHandlers();
   const double hz = controller->config().core.control_rate_hz;
   std::cerr << "hexapod-gait: " << (lockstep ? "lockstep with the simulator" : "wall clock")
-            << " at " << hz << " Hz, deadman " << controller->config().deadman_ticks << " ticks\n";
+            << " at " << hz << " Hz, deadman " << controller->config().deadman_ticks
+            << " ticks, controller id " << std::hex << controller->config().controller_id
+            << std::dec << (auth.required() ? ", signed commands" : "")
+            << (bus_flags.robot.empty() ? "" : ", robot " + bus_flags.robot) << "\n";
 
   bus::Pacer pacer(lockstep ? 0 : std::llround(1e6 / hz));
   while (!bus::StopRequested()) {

@@ -25,6 +25,9 @@ template <class V>
 void VisitFields(const gait_status_t& m, V& v) {
   v.Field("utime", m.utime);
   v.Field("tick", m.tick);
+  v.Field("controller_id", m.controller_id);
+  v.Field("other_controller_id", m.other_controller_id);
+  v.Field("other_controller_commands", m.other_controller_commands);
   v.Field("mode", m.mode);
   v.Field("gait_name", m.gait_name);
   v.Field("phase", m.phase);
@@ -68,6 +71,8 @@ void VisitFields(const gait_config_t& m, V& v) {
   v.Field("touchdown_tolerance_m", m.touchdown_tolerance_m);
   v.Bool("recentre", m.recentre);
   v.Field("recentre_step_fraction", m.recentre_step_fraction);
+  v.Bool("auth_required", m.auth_required);
+  v.Field("auth_key_id", m.auth_key_id);
 }
 
 template <class V>
@@ -109,6 +114,7 @@ void VisitFields(const imu_t& m, V& v) {
 template <class V>
 void VisitFields(const joint_cmd_t& m, V& v) {
   v.Field("utime", m.utime);
+  v.Field("controller_id", m.controller_id);
   v.Field("tick", m.tick);
   v.Field("period_s", m.period_s);
   v.Field("teleop_seq", m.teleop_seq);
@@ -119,6 +125,10 @@ void VisitFields(const joint_cmd_t& m, V& v) {
   v.Field("hw_state_seq", m.hw_state_seq);
   v.Field("position", m.position);
   v.Bool("torque_enable", m.torque_enable);
+  v.Field("auth_key_id", m.auth_key_id);
+  v.Field("auth_epoch", m.auth_epoch);
+  v.Field("auth_counter", m.auth_counter);
+  v.Field("auth_tag", m.auth_tag);
 }
 
 template <class V>
@@ -161,6 +171,26 @@ void VisitFields(const servo_status_t& m, V& v) {
   v.Field("commands_clamped", m.commands_clamped);
   v.Bool("fault_latched", m.fault_latched);
   v.Field("last_event", m.last_event);
+  v.Field("controller_id", m.controller_id);
+  v.Field("controller_takeovers", m.controller_takeovers);
+  v.Field("num_rejects", m.num_rejects);
+  v.Field("reject_reason", m.reject_reason);
+  v.Field("reject_count", m.reject_count);
+}
+
+template <class V>
+void VisitFields(const sim_status_t& m, V& v) {
+  v.Field("utime", m.utime);
+  v.Field("seq", m.seq);
+  v.Field("tick", m.tick);
+  v.Field("controller_id", m.controller_id);
+  v.Field("controller_takeovers", m.controller_takeovers);
+  v.Field("commands_received", m.commands_received);
+  v.Field("commands_applied", m.commands_applied);
+  v.Field("lockstep_timeouts", m.lockstep_timeouts);
+  v.Field("num_rejects", m.num_rejects);
+  v.Field("reject_reason", m.reject_reason);
+  v.Field("reject_count", m.reject_count);
 }
 
 template <class V>
@@ -191,6 +221,10 @@ void VisitFields(const teleop_cmd_t& m, V& v) {
   v.Field("foot_height_m", m.foot_height_m);
   v.Field("k_max", m.k_max);
   v.Field("mode_request", m.mode_request);
+  v.Field("auth_key_id", m.auth_key_id);
+  v.Field("auth_epoch", m.auth_epoch);
+  v.Field("auth_counter", m.auth_counter);
+  v.Field("auth_tag", m.auth_tag);
 }
 
 using bus::ForEachMessageType;  // bus/message_types.h

@@ -1,5 +1,6 @@
 #include "logger/replay.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bus/channels.h"
@@ -34,6 +35,15 @@ std::optional<Divergence> Check(const joint_cmd_t& logged, const std::vector<uin
     d = Divergence{logged.tick, "", -1, "", "", tick + ": same field values but different bytes"};
   }
   return d;
+}
+
+// The signature is the shell's envelope (the key and the wall clock), not the controller's
+// output: the recomputed command carries the logged one's.
+void CopyAuthEnvelope(const joint_cmd_t& from, joint_cmd_t* to) {
+  to->auth_key_id = from.auth_key_id;
+  to->auth_epoch = from.auth_epoch;
+  to->auth_counter = from.auth_counter;
+  std::copy(std::begin(from.auth_tag), std::end(from.auth_tag), to->auth_tag);
 }
 
 }  // namespace
@@ -100,7 +110,11 @@ ReplayResult Replay(const std::vector<LoggedEvent>& events, const ReplayInput& i
   result.last_tick = in.cmds.back().msg.tick;
   result.period_s = in.cmds.front().msg.period_s;
 
-  gait::ControllerLcm controller(robot, config);
+  // The controller's id is its own choice at start-up: the recorded run's.
+  gait::ControllerConfig recorded = config;
+  recorded.controller_id = in.cmds.front().msg.controller_id;
+  if (recorded.controller_id == 0) recorded.controller_id = config.controller_id;  // old logs
+  gait::ControllerLcm controller(robot, recorded);
   ReplayFeeder feeder(events, in, &controller);
   feeder.StartUp();
   std::map<int64_t, std::vector<uint8_t>> status_by_tick;
@@ -115,7 +129,8 @@ ReplayResult Replay(const std::vector<LoggedEvent>& events, const ReplayInput& i
     for (std::string& missing : feeder.FeedFor(c)) result.problems.push_back(std::move(missing));
     feeder.StartFromRestIfNeeded(c, config.startup_window_ticks);
 
-    const joint_cmd_t recomputed = controller.Tick(logged.tick, logged.utime, logged.state_tick);
+    joint_cmd_t recomputed = controller.Tick(logged.tick, logged.utime, logged.state_tick);
+    CopyAuthEnvelope(logged, &recomputed);
     ++result.compared;
     std::vector<uint8_t> bytes = Encoded(recomputed);
     const std::optional<Divergence> divergence =
@@ -137,6 +152,7 @@ ReplayResult Replay(const std::vector<LoggedEvent>& events, const ReplayInput& i
   result.states_fed = fed.states_fed;
   result.startup_ticks = fed.startup_ticks;
   result.teleop_skipped = fed.teleop_skipped;
+  result.other_controller_cmds = in.other_controller_cmds;
   if (options.keep_recomputed) {
     for (const auto& st : in.statuses) {
       if (auto s = status_by_tick.find(st.msg.tick); s != status_by_tick.end())
@@ -164,6 +180,10 @@ std::string FormatReplay(const ReplayResult& r) {
   if (r.teleop_skipped > 0) {
     text += ", " + std::to_string(r.teleop_skipped) +
             " teleop messages logged before the controller ran skipped";
+  }
+  if (r.other_controller_cmds > 0) {
+    text += ", " + std::to_string(r.other_controller_cmds) +
+            " commands of another controller not replayed";
   }
   text += "\n";
   if (r.first) text += "first divergence: " + r.first->what + "\n";

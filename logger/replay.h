@@ -58,6 +58,7 @@ struct ReplayResult {
   double period_s = 0;  // control period of the logged commands
   int64_t teleop_fed = 0, states_fed = 0, startup_ticks = 0;
   int64_t teleop_skipped = 0;            // logged before the controller was running: never received
+  int64_t other_controller_cmds = 0;     // another controller's commands in the log: not replayed
   std::vector<std::string> read_issues;  // damaged regions of the log file (the shell's)
   /// With keep_recomputed: event index -> recomputed bytes, for the joint commands and the
   /// gait statuses of the replayed ticks.

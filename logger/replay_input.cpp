@@ -30,6 +30,12 @@ ReplayInput IndexLog(const std::vector<LoggedEvent>& events) {
     } else if (e.channel == channels::kJointCmd) {
       joint_cmd_t m;
       if (Decode(e, &m)) {
+        // One controller's run: the first controller's commands (another controller on the
+        // same bus, e.g. one started by mistake, is not replayed).
+        if (!in.cmds.empty() && m.controller_id != in.cmds.front().msg.controller_id) {
+          ++in.other_controller_cmds;
+          continue;
+        }
         in.cmds.push_back({index, std::move(m)});
       } else {
         in.undecodable_cmds.push_back(index);

@@ -12,7 +12,7 @@ packages=(
   # maths, physics, input
   libeigen3-dev libode-dev libsdl2-dev
   # config files, command lines, JSON, serial ports
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libserial-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libserial-dev libsodium-dev
   # tests and benchmarks (orocos-kdl: the benchmark's comparison and the URDF's FK in
   # urdf_test; urdfdom: check_urdf and the URDF parser there)
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev liborocos-kdl-dev

@@ -9,14 +9,15 @@ add_library(hexapod_servo_core STATIC
   driver.cpp
   driver_startup.cpp
   driver_goals.cpp
-  driver_health.cpp)
+  driver_health.cpp
+  cycle_stats.cpp)
 target_include_directories(hexapod_servo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_servo_core PUBLIC hexapod_robot PRIVATE tomlplusplus::tomlplusplus)
 hexapod_data(DESTINATION servo COMPONENT robot FILES config/calibration.toml)
 
 # The shell's parts: LCM translation and the LibSerial port.
 add_library(hexapod_servo_lcm STATIC servo_lcm.cpp)
-target_link_libraries(hexapod_servo_lcm PUBLIC hexapod_servo_core hexapod_lcmtypes)
+target_link_libraries(hexapod_servo_lcm PUBLIC hexapod_servo_core hexapod_lcmtypes hexapod_bus)
 add_library(hexapod_servo_serial STATIC serial_bus.cpp)
 target_link_libraries(hexapod_servo_serial PUBLIC hexapod_servo_core PRIVATE PkgConfig::LIBSERIAL)
 
@@ -29,7 +30,7 @@ target_link_libraries(hexapod_servo_emu_core PUBLIC hexapod_servo_core
 add_library(hexapod_servo_pty STATIC emulator/pty_emulator.cpp)
 target_link_libraries(hexapod_servo_pty PUBLIC hexapod_servo_emu_core)
 
-add_executable(hexapod-servo main.cpp)
+add_executable(hexapod-servo main.cpp servo_options.cpp)
 target_link_libraries(hexapod-servo PRIVATE hexapod_servo_serial hexapod_servo_lcm hexapod_bus
                       CLI11::CLI11)
 add_executable(hexapod-servo-emu emulator/main.cpp)

@@ -106,6 +106,8 @@ bool ServoDriver::OnCommand(const JointCommand& command, int64_t now_us) {
     const auto check = robot_.CheckCommandedJoint(j, command.position[j]);
     if (check == RobotDescription::CommandedJoint::kOk) continue;
     ++status_.commands_rejected;
+    ++(check == RobotDescription::CommandedJoint::kNonFinite ? status_.rejected_non_finite
+                                                             : status_.rejected_outside_limits);
     const int64_t n = status_.commands_rejected;
     if (n == 1 || n % 100 == 0) {
       Event("rejected command tick " + std::to_string(command.tick) + ": " + JointName(j) + " " +

@@ -1,7 +1,8 @@
 // hexapod-servo: carries HEXAPOD_JOINT_CMD to 18 DYNAMIXEL servos over a serial port and
 // publishes their feedback on HEXAPOD_JOINT_STATE (source = hardware) and their health on
-// HEXAPOD_SERVO_STATUS. The logic is ServoDriver (driver.h); this file parses flags, wires
-// LCM and the serial port, and paces the loop. See servo_driver/README.md.
+// HEXAPOD_SERVO_STATUS. The logic is ServoDriver (driver.h); joint commands pass the command
+// gate first (bus/command_gate.h: signatures, one controller at a time). This file parses
+// flags, wires LCM and the serial port, and paces the loop. See servo_driver/README.md.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -11,37 +12,24 @@
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "bus/flags.h"
+#include "bus/bus_auth.h"
 #include "bus/channels.h"
+#include "bus/command_gate.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "bus/publisher.h"
+#include "bus/robot_channels.h"
 #include "robot_model/description.h"
 #include "servo_driver/calibration.h"
+#include "servo_driver/cycle_stats.h"
 #include "servo_driver/driver.h"
 #include "servo_driver/serial_bus.h"
 #include "servo_driver/servo_lcm.h"
+#include "servo_driver/servo_options.h"
 
 namespace hexapod::servo {
 namespace {
-
-struct Options {
-  std::string port;
-  int baud = 1000000;
-  std::string calibration;
-  std::string config;
-  std::string lcm_url;
-  double rate_hz = 100.0;
-  double duration_s = 0;
-  std::string timeout_action = "hold";
-  std::string fault_action = "hold";
-  int64_t reply_margin_us = 4000;
-  bool stats = false;
-  bool quiet = false;
-  DriverConfig driver;
-};
 
 void Log(const std::string& text) {
   std::fprintf(stderr, "hexapod-servo: %s\n", text.c_str());
@@ -56,92 +44,17 @@ int Main(int argc, char** argv) {
       "HEXAPOD_SERVO_STATUS. On start it pings every servo, reads where they are, enables\n"
       "torque there and ramps to the commanded pose (bumpless takeover). See\n"
       "servo_driver/README.md for the behaviours behind each flag."};
-  app.add_option("--port", o.port, "serial device of the servo bus (e.g. /dev/ttyUSB0, a pty)")
-      ->required();
-  app.add_option("--baud", o.baud,
-                 "bus baud rate: 9600, 57600, 115200, 1000000, 2000000, "
-                 "3000000 or 4000000")
-      ->capture_default_str()
-      ->check([](const std::string& s) {
-        try {
-          return SupportedBaud(std::stoi(s)) ? std::string() : "unsupported baud rate " + s;
-        } catch (const std::exception&) {
-          return "not a number: " + s;
-        }
-      });
-  app.add_option("--calibration", o.calibration,
-                 "servo calibration TOML (default: $HEXAPOD_SERVO_CALIBRATION or "
-                 "servo_driver/config/calibration.toml)");
-  app.add_option("--config", o.config,
-                 "robot description TOML (default: $HEXAPOD_CONFIG or config/tigerbug.toml)");
-  hexapod::bus::AddLcmUrlFlag(app, &o.lcm_url);
-  app.add_option("--rate", o.rate_hz, "bus cycles per second; 0 = as fast as the bus allows")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.0, 2000.0));
-  app.add_option("--ramp-time", o.driver.ramp_time_s,
-                 "s, takeover ramp from the present pose to the commanded one")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.0, 60.0));
-  app.add_option("--command-timeout", o.driver.command_timeout_s,
-                 "s without a fresh command before the timeout action")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.001, 60.0));
-  app.add_option("--timeout-action", o.timeout_action,
-                 "on command timeout: hold (keep the last goal, torque on) or torque_off")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hold", "torque_off"}));
-  app.add_option("--fault-action", o.fault_action,
-                 "on a hardware error or a lost servo: report, hold or torque_off (hold and "
-                 "torque_off latch until an e-stop is sent and released)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"report", "hold", "torque_off"}));
-  app.add_option("--max-speed", o.driver.max_speed_rad_s,
-                 "rad/s, goal speed limit per joint; 0 = the servo's no-load speed")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.0, 100.0));
-  app.add_option("--status-every", o.driver.status_every_n_cycles,
-                 "cycles between slow reads (hardware error, watchdog, voltage, temperature) "
-                 "and HEXAPOD_SERVO_STATUS messages")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(1, 100000));
-  app.add_option("--lost-after", o.driver.lost_after_missed,
-                 "consecutive missed feedback replies before a servo counts as lost")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(1, 100000));
-  app.add_option("--watchdog", o.driver.bus_watchdog_20ms,
-                 "servo Bus Watchdog time in 20 ms units (0 = not armed): the servos stop by "
-                 "themselves when the driver goes quiet this long")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0, 127));
-  app.add_option("--return-delay", o.driver.return_delay_2us,
-                 "servo Return Delay Time to set, 2 us units (-1 = leave it)")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(-1, 254));
-  app.add_option("--retry-interval", o.driver.retry_interval_s,
-                 "s between attempts to reopen a lost port or reach missing servos")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.01, 60.0));
-  bool allow_missing = false;
-  app.add_flag("--allow-missing", allow_missing,
-               "start without servos that do not answer (default: wait for all 18)");
-  app.add_option("--reply-margin-us", o.reply_margin_us,
-                 "us added to the computed wire time of every reply timeout")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(int64_t{100}, int64_t{1000000}));
-  app.add_option("--duration", o.duration_s, "s, exit after this long (0 = run until signalled)")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
-  app.add_flag("--stats", o.stats, "print the measured cycle cost and rate on exit");
-  app.add_flag("--quiet", o.quiet, "do not log events to stderr");
+  AddServoFlags(app, &o);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
-  o.driver.require_all_servos = !allow_missing;
-  o.driver.timeout_action = ParseTimeoutAction(o.timeout_action);
-  o.driver.fault_action = ParseFaultAction(o.fault_action);
+  FinishOptions(&o);
 
   const RobotDescription robot =
       LoadRobotDescription(o.config.empty() ? DefaultConfigPath() : o.config);
   const Calibration cal =
       LoadCalibration(o.calibration.empty() ? DefaultCalibrationPath() : o.calibration, robot);
+  const bus::RobotChannels ch(o.bus.robot);
+  bus::CommandGate gate(bus::ResolveAuth(o.bus).key, std::llround(o.bus.takeover_s * 1e6),
+                        ch(channels::kJointCmd));
 
   SerialBus serial(o.port, o.baud);
   BusTiming timing;
@@ -149,20 +62,26 @@ int Main(int argc, char** argv) {
   timing.margin_us = o.reply_margin_us;
   ServoDriver driver(robot, cal, o.driver, serial, timing);
 
-  std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(o.lcm_url));
-  bus::Inbox<joint_cmd_t> commands(*lcm, channels::kJointCmd, [&](const joint_cmd_t& m) {
-    driver.OnCommand(FromLcm(m), bus::MonotonicMicros());
-  });
-  bus::NumberedPublisher<joint_state_t> states(*lcm, channels::kJointState);
-  bus::NumberedPublisher<servo_status_t> statuses(*lcm, channels::kServoStatus);
+  std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(o.bus.lcm_url));
+  bus::Inbox<joint_cmd_t> commands(
+      *lcm, ch(channels::kJointCmd),
+      [&](const joint_cmd_t& m) {
+        const int64_t now = bus::MonotonicMicros();
+        if (gate.Admit(m, bus::WallTimeMicros(), now)) driver.OnCommand(FromLcm(m), now);
+      },
+      [&](bus::DecodeStatus s) {
+        gate.CountReject(std::string("undecodable_") + bus::DecodeStatusName(s));
+      });
+  bus::NumberedPublisher<joint_state_t> states(*lcm, ch(channels::kJointState));
+  bus::NumberedPublisher<servo_status_t> statuses(*lcm, ch(channels::kServoStatus));
   bus::InstallStopHandlers();
 
   const int64_t period_us = o.rate_hz > 0 ? static_cast<int64_t>(1e6 / o.rate_hz) : 0;
   const int64_t start_us = bus::MonotonicMicros();
   bus::Pacer pacer(period_us);
-  std::vector<int64_t> cost_us;  // Cycle() + publishing, per running cycle
-  int64_t running_since_us = 0, running_until_us = 0;
+  CycleStats stats;
   std::string latency_note;
+  int64_t holder = 0;
 
   while (!bus::StopRequested()) {
     const int64_t now = bus::MonotonicMicros();
@@ -173,17 +92,19 @@ int Main(int argc, char** argv) {
     // Every cycle, also while the port is lost (then every joint is invalid): silence
     // would look like a dead driver.
     states.Publish(ToJointState(out.feedback, wall));
-    if (out.status_due) {
-      statuses.Publish(ToServoStatus(driver.status(), o.port, wall, commands.undecodable()));
-    }
-    const int64_t t1 = bus::MonotonicMicros();
+    if (out.status_due) statuses.Publish(ToServoStatus(driver.status(), o.port, wall, gate));
     if (o.stats && driver.status().state != DriverState::kStarting) {
-      if (cost_us.empty()) running_since_us = t0;
-      cost_us.push_back(t1 - t0);
-      running_until_us = t1;
+      stats.Add(t0, bus::MonotonicMicros());
     }
     if (!o.quiet) {
       for (const auto& e : out.events) Log(e);
+      if (gate.holder() != holder) {
+        holder = gate.holder();
+        char text[96];
+        std::snprintf(text, sizeof text, "following controller %llx",
+                      static_cast<unsigned long long>(holder));
+        Log(text);
+      }
       if (serial.latency_note() != latency_note) {
         latency_note = serial.latency_note();
         if (!latency_note.empty()) Log("low latency: " + latency_note);
@@ -194,31 +115,7 @@ int Main(int argc, char** argv) {
     pacer.set_period_us(driver.status().port_open ? period_us : std::max<int64_t>(period_us, 10000));
     pacer.WaitAndHandle(*lcm);
   }
-
-  if (o.stats) {
-    const DriverStatus& s = driver.status();
-    std::sort(cost_us.begin(), cost_us.end());
-    auto pct = [&](double p) {
-      return cost_us.empty() ? 0.0
-                             : static_cast<double>(cost_us[std::min(
-                                   cost_us.size() - 1, static_cast<size_t>(p * cost_us.size()))]);
-    };
-    double mean = 0;
-    for (int64_t c : cost_us) mean += c;
-    if (!cost_us.empty()) mean /= cost_us.size();
-    const double running_s = (running_until_us - running_since_us) * 1e-6;
-    const double average_hz = running_s > 0 ? (cost_us.size() - 1) / running_s : 0.0;
-    std::printf(
-        "hexapod-servo stats: %lld cycles, %.1f Hz average after start-up, %.1f Hz over the "
-        "last second; cycle cost "
-        "(Cycle + publish) mean %.0f us, median %.0f us, p99 %.0f us, max %.0f us; "
-        "crc %lld, timeouts %lld, malformed %lld, status errors %lld, port errors %lld\n",
-        static_cast<long long>(s.cycles), average_hz, s.cycle_rate_hz, mean, pct(0.5), pct(0.99),
-        pct(1.0), static_cast<long long>(s.counters.crc_errors),
-        static_cast<long long>(s.counters.timeouts), static_cast<long long>(s.counters.malformed),
-        static_cast<long long>(s.counters.status_errors),
-        static_cast<long long>(s.counters.port_errors));
-  }
+  if (o.stats) std::fputs(stats.Line(driver.status()).c_str(), stdout);
   return 0;
 }
 

@@ -32,7 +32,7 @@ hexapod::joint_state_t ToJointState(const JointFeedback& f, int64_t utime) {
 }
 
 hexapod::servo_status_t ToServoStatus(const DriverStatus& s, const std::string& port, int64_t utime,
-                                      int64_t undecodable) {
+                                      const bus::CommandGate& gate) {
   hexapod::servo_status_t m{};
   m.utime = utime;
   m.port = port;
@@ -55,11 +55,15 @@ hexapod::servo_status_t ToServoStatus(const DriverStatus& s, const std::string& 
   m.port_errors = s.counters.port_errors;
   m.cycles = s.cycles;
   m.cycle_rate_hz = s.cycle_rate_hz;
-  m.commands_received = s.commands_received + undecodable;
-  m.commands_rejected = s.commands_rejected + undecodable;
+  m.commands_received = s.commands_received + gate.reject_total();
+  m.commands_rejected = s.commands_rejected + gate.reject_total();
   m.commands_clamped = s.commands_clamped;
   m.fault_latched = s.fault_latched;
   m.last_event = s.last_event;
+  bus::ReportGate(gate,
+                  {{"non_finite", s.rejected_non_finite},
+                   {"outside_limits", s.rejected_outside_limits}},
+                  &m);
   return m;
 }
 

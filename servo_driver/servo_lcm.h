@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bus/command_gate.h"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/servo_status_t.hpp"
@@ -19,9 +20,10 @@ JointCommand FromLcm(const hexapod::joint_cmd_t& msg);
 /// publisher to number, bus/publisher.h).
 hexapod::joint_state_t ToJointState(const JointFeedback& feedback, int64_t utime);
 
-/// HEXAPOD_SERVO_STATUS (`seq` left for the publisher); `undecodable` adds the commands the
-/// shell could not even decode to commands_received and commands_rejected.
+/// HEXAPOD_SERVO_STATUS (`seq` left for the publisher). `gate` holds the commands the shell
+/// refused before the core (bus/command_gate.h): they count as received and rejected, and
+/// the reject lists name every reason, the core's included.
 hexapod::servo_status_t ToServoStatus(const DriverStatus& status, const std::string& port,
-                                      int64_t utime, int64_t undecodable);
+                                      int64_t utime, const bus::CommandGate& gate);
 
 }  // namespace hexapod::servo

@@ -1,6 +1,7 @@
 // hexapod-sim: the thin shell around the simulator core. Parses flags, wires LCM, and runs
 // the loop: free-running (paced to the wall clock times --speed) or in lockstep with the gait
-// controller. See sim_ode/README.md.
+// controller. Joint commands pass the command gate first (bus/command_gate.h: signatures,
+// one controller at a time). See sim_ode/README.md.
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -10,49 +11,47 @@
 #include <optional>
 #include <string>
 
-#include "bus/flags.h"
+#include "bus/bus_auth.h"
 #include "bus/channels.h"
+#include "bus/command_gate.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "bus/publisher.h"
-#include "robot_model/description.h"
-#include "sim_ode/sim_config.h"
+#include "bus/robot_channels.h"
+#include "hexapod/sim_status_t.hpp"
 #include "sim_ode/sim_lcm.h"
+#include "sim_ode/sim_options.h"
 #include "sim_ode/simulator.h"
 #include "sim_ode/summary.h"
 
 namespace hexapod::sim {
 namespace {
 
-struct Options {
-  std::string config = DefaultConfigPath();
-  std::string sim_config = DefaultSimConfigPath();
-  std::string lcm_url;
-  std::optional<double> speed;
-  bool lockstep = false;
-  double lockstep_timeout_s = 1.0;
-  double duration_s = 0;
-  std::string summary_path;
-  std::optional<uint64_t> seed;
-  std::optional<double> physics_rate_hz;
-  std::string stepper;
-  std::string start = "home";
-  bool quiet = false;
-};
-
-// Numbers and publishes what the simulator observed each tick.
-class ObservationPublisher {
+// Numbers and publishes what the simulator observed each tick, and its command counters
+// once a second of sim time.
+class SimPublisher {
  public:
-  explicit ObservationPublisher(lcm::LCM& lcm)
-      : states_(lcm, channels::kJointState),
-        imu_(lcm, channels::kImu),
-        truth_(lcm, channels::kSimTruth),
-        gps_(lcm, channels::kGps) {}
+  SimPublisher(lcm::LCM& lcm, const bus::RobotChannels& ch)
+      : states_(lcm, ch(channels::kJointState)),
+        imu_(lcm, ch(channels::kImu)),
+        truth_(lcm, ch(channels::kSimTruth)),
+        gps_(lcm, ch(channels::kGps)),
+        status_(lcm, ch(channels::kSimStatus)) {}
   void Publish(const Observation& o) {
     states_.Publish(ToJointState(o));
     imu_.Publish(ToImu(o));
     truth_.Publish(ToTruth(o));
     if (o.gps) gps_.Publish(ToGps(o));
+  }
+  void PublishStatus(const Simulator& sim, const RunInfo& run, const bus::CommandGate& gate) {
+    sim_status_t s{};
+    s.utime = SimMicros(sim.time_s());
+    s.tick = sim.tick();
+    s.commands_received = gate.admitted() + gate.reject_total();
+    s.commands_applied = sim.counters().applied;
+    s.lockstep_timeouts = run.lockstep_timeouts;
+    bus::ReportGate(gate, CoreRejects(sim, run), &s);
+    status_.Publish(s);
   }
 
  private:
@@ -60,6 +59,7 @@ class ObservationPublisher {
   bus::NumberedPublisher<imu_t> imu_;
   bus::NumberedPublisher<sim_truth_t> truth_;
   bus::NumberedPublisher<gps_t> gps_;
+  bus::NumberedPublisher<sim_status_t> status_;
 };
 
 int Run(const Options& opt) {
@@ -72,26 +72,27 @@ int Run(const Options& opt) {
   const StartPose start = ParseStartPose(opt.start);
   // Lockstep runs as fast as the controller answers unless a speed is asked for.
   const double speed = opt.speed.value_or(opt.lockstep ? 0.0 : 1.0);
+  const bus::RobotChannels ch(opt.bus.robot);
+  bus::CommandGate gate(bus::ResolveAuth(opt.bus).key, std::llround(opt.bus.takeover_s * 1e6),
+                        ch(channels::kJointCmd));
 
-  std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(opt.lcm_url));
-  std::optional<joint_cmd_t> latest;  // the newest command since the last look
-  bus::Inbox<joint_cmd_t> commands(*lcm, channels::kJointCmd,
-                                   [&](const joint_cmd_t& m) { latest = m; });
-  ObservationPublisher publisher(*lcm);
+  std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(opt.bus.lcm_url));
+  std::optional<joint_cmd_t> latest;  // the newest admitted command since the last look
+  bus::Inbox<joint_cmd_t> commands(
+      *lcm, ch(channels::kJointCmd),
+      [&](const joint_cmd_t& m) {
+        if (gate.Admit(m, bus::WallTimeMicros(), bus::MonotonicMicros())) latest = m;
+      },
+      [&](bus::DecodeStatus s) {
+        gate.CountReject(std::string("undecodable_") + bus::DecodeStatusName(s));
+      });
+  SimPublisher publisher(*lcm, ch);
   bus::InstallStopHandlers();
 
   Simulator sim(robot, config, start);
   RunInfo run;
-  if (!opt.quiet) {
-    std::fprintf(stderr,
-                 "hexapod-sim: %s, %s start, physics %.0f Hz (%s), control %.0f Hz, %s, speed %s, "
-                 "seed %llu\n",
-                 robot.name.c_str(), opt.start.c_str(), 1.0 / sim.physics_step_s(),
-                 config.stepper == Stepper::kStep ? "dWorldStep" : "dWorldQuickStep",
-                 robot.gait.control_rate_hz, opt.lockstep ? "lockstep" : "free-running",
-                 speed > 0 ? std::to_string(speed).c_str() : "max",
-                 static_cast<unsigned long long>(config.seed));
-  }
+  if (!opt.quiet) std::fputs(StartLine(sim, config, opt.start, opt.lockstep, speed).c_str(), stderr);
+  const int64_t status_every = std::max<int64_t>(1, std::llround(robot.gait.control_rate_hz));
 
   const int64_t t0 = bus::MonotonicMicros();
   auto done = [&] {
@@ -127,10 +128,15 @@ int Run(const Options& opt) {
     // Pace: sim time t is due at wall time t0 + t / speed; messages are handled meanwhile.
     if (speed > 0) bus::HandleUntil(*lcm, t0 + std::llround(sim.time_s() / speed * 1e6));
     publisher.Publish(sim.observation());
+    run.commands_received = commands.received() + commands.undecodable();
+    run.refused = gate.rejects();
+    run.controller_takeovers = gate.takeovers();
+    if (sim.tick() % status_every == 0) publisher.PublishStatus(sim, run, gate);
   }
   run.wall_time_s = static_cast<double>(bus::MonotonicMicros() - t0) * 1e-6;
-  run.commands_received = commands.received();
-  run.commands_malformed = commands.undecodable();
+  run.commands_received = commands.received() + commands.undecodable();
+  run.refused = gate.rejects();
+  run.controller_takeovers = gate.takeovers();
 
   if (!opt.quiet) std::fputs(SummaryText(sim, run).c_str(), stdout);
   if (!opt.summary_path.empty()) {
@@ -153,49 +159,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "hexapod-sim: TigerBug as a rigid-body model in ODE. Executes HEXAPOD_JOINT_CMD with "
       "modelled servos\n"
-      "and publishes HEXAPOD_JOINT_STATE (source = sim), HEXAPOD_IMU, HEXAPOD_GPS and "
-      "HEXAPOD_SIM_TRUTH,\n"
-      "all stamped with sim time. Prints a run summary at exit."};
-  app.add_option("--config", opt.config, "Robot description (TOML)")->capture_default_str();
-  app.add_option("--sim-config", opt.sim_config,
-                 "Simulator parameters: physics, contacts, sensor noise, seed (TOML)")
-      ->capture_default_str();
-  hexapod::bus::AddLcmUrlFlag(app, &opt.lcm_url);
-  app.add_option("--speed", opt.speed,
-                 "Pace sim time at X times real time; 0 = as fast as possible "
-                 "(default 1, or 0 with --lockstep)")
-      ->check(hexapod::bus::FiniteRange(0.0, 1e6));
-  app.add_flag("--lockstep", opt.lockstep,
-               "Lockstep with the gait controller: publish the state of tick n, wait for the "
-               "HEXAPOD_JOINT_CMD with "
-               "state_tick == n, apply it, simulate one control period");
-  app.add_option("--lockstep-timeout", opt.lockstep_timeout_s,
-                 "Seconds (wall) to wait for a lockstep answer before holding the last command and "
-                 "going on")
-      ->check(hexapod::bus::FiniteRange(1e-3, 3600.0))
-      ->capture_default_str();
-  app.add_option("--duration", opt.duration_s,
-                 "Stop after S seconds of sim time (0 = run until SIGINT/SIGTERM)")
-      ->check(hexapod::bus::FiniteRange(0.0, 1e9))
-      ->capture_default_str();
-  app.add_option("--summary", opt.summary_path,
-                 "Write the run summary as JSON to FILE (keys sim_time_s, wall_time_s, "
-                 "real_time_factor, distance_m, "
-                 "max_tilt_rad, ...)");
-  app.add_option("--seed", opt.seed,
-                 "Random seed of the sensor noise (overrides sim.seed of --sim-config)");
-  app.add_option("--physics-rate", opt.physics_rate_hz,
-                 "Physics steps per second (overrides sim.physics.rate; rounded to whole steps per "
-                 "control period)")
-      ->check(hexapod::bus::FiniteRange(10.0, 100000.0));
-  app.add_option("--stepper", opt.stepper,
-                 "ODE stepper: step (dWorldStep) or quickstep (overrides sim.physics.stepper)")
-      ->check(CLI::IsMember({"step", "quickstep"}));
-  app.add_option("--start", opt.start,
-                 "Start pose: home (standing, feet on the ground) or rest (body on the ground)")
-      ->check(CLI::IsMember({"home", "rest"}))
-      ->capture_default_str();
-  app.add_flag("--quiet", opt.quiet, "Print neither the start line nor the summary");
+      "and publishes HEXAPOD_JOINT_STATE (source = sim), HEXAPOD_IMU, HEXAPOD_GPS, "
+      "HEXAPOD_SIM_TRUTH\nand HEXAPOD_SIM_STATUS, all stamped with sim time. Prints a run "
+      "summary at exit."};
+  hexapod::sim::AddSimFlags(app, &opt);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
   try {
     return hexapod::sim::Run(opt);

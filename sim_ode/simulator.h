@@ -125,6 +125,7 @@ class Simulator {
   double period_s() const { return period_s_; }
   double physics_step_s() const { return period_s_ / steps_per_period_; }
   int steps_per_period() const { return steps_per_period_; }
+  const RobotDescription& robot() const { return robot_; }
   const CommandCounters& counters() const { return counters_; }
   const Statistics& statistics() const { return stats_; }
   const PerJoint& goals() const { return goal_; }

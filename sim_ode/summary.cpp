@@ -10,6 +10,27 @@ double RealTimeFactor(double sim_time_s, double wall_time_s) {
   return wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0;
 }
 
+std::map<std::string, int64_t> CoreRejects(const Simulator& sim, const RunInfo& run) {
+  std::map<std::string, int64_t> all = run.refused;
+  all["non_finite"] += sim.counters().rejected_non_finite;
+  all["outside_limits"] += sim.counters().rejected_outside_limits;
+  return all;
+}
+
+std::string StartLine(const Simulator& sim, const SimConfig& config, const std::string& start,
+                      bool lockstep, double speed) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "hexapod-sim: %s, %s start, physics %.0f Hz (%s), control %.0f Hz, %s, speed %s, "
+                "seed %llu\n",
+                sim.robot().name.c_str(), start.c_str(), 1.0 / sim.physics_step_s(),
+                config.stepper == Stepper::kStep ? "dWorldStep" : "dWorldQuickStep",
+                sim.robot().gait.control_rate_hz, lockstep ? "lockstep" : "free-running",
+                speed > 0 ? std::to_string(speed).c_str() : "max",
+                static_cast<unsigned long long>(config.seed));
+  return line;
+}
+
 std::string SummaryJson(const Simulator& sim, const RunInfo& run) {
   const Statistics& s = sim.statistics();
   const CommandCounters& c = sim.counters();
@@ -34,9 +55,10 @@ std::string SummaryJson(const Simulator& sim, const RunInfo& run) {
                    {"clamped_joints", c.clamped_joints},
                    {"rejected_non_finite", c.rejected_non_finite},
                    {"rejected_outside_limits", c.rejected_outside_limits},
-                   {"malformed", run.commands_malformed},
                    {"stale", run.commands_stale},
-                   {"lockstep_timeouts", run.lockstep_timeouts}};
+                   {"lockstep_timeouts", run.lockstep_timeouts},
+                   {"controller_takeovers", run.controller_takeovers}};
+  j["commands_refused"] = run.refused;  // by reason, before the core
   return j.dump(2) + "\n";
 }
 
@@ -64,16 +86,23 @@ std::string SummaryText(const Simulator& sim, const RunInfo& run) {
     os << line;
   }
   os << "\n";
+  int64_t refused = 0;
+  for (const auto& [reason, count] : run.refused) refused += count;
   std::snprintf(
       line, sizeof line,
       "commands: %lld received, %lld applied, %lld clamped (%lld joints), %lld non-finite, %lld "
-      "beyond the limits, %lld malformed, %lld stale, %lld lockstep timeouts\n",
+      "beyond the limits, %lld refused, %lld stale, %lld lockstep timeouts\n",
       static_cast<long long>(run.commands_received), static_cast<long long>(c.applied),
       static_cast<long long>(c.clamped_commands), static_cast<long long>(c.clamped_joints),
       static_cast<long long>(c.rejected_non_finite),
-      static_cast<long long>(c.rejected_outside_limits), static_cast<long long>(run.commands_malformed),
+      static_cast<long long>(c.rejected_outside_limits), static_cast<long long>(refused),
       static_cast<long long>(run.commands_stale), static_cast<long long>(run.lockstep_timeouts));
   os << line;
+  if (!run.refused.empty()) {
+    os << "refused:";
+    for (const auto& [reason, count] : run.refused) os << " " << reason << " " << count;
+    os << "\n";
+  }
   return os.str();
 }
 

@@ -2,6 +2,8 @@
 
 // The run summary printed at exit and written by --summary FILE as JSON.
 
+#include <cstdint>
+#include <map>
 #include <string>
 
 #include "sim_ode/simulator.h"
@@ -12,10 +14,21 @@ namespace hexapod::sim {
 struct RunInfo {
   double wall_time_s = 0;          // s, wall clock from the first to the last tick
   int64_t lockstep_timeouts = 0;   // periods stepped without a matching command
-  int64_t commands_received = 0;   // HEXAPOD_JOINT_CMD messages decoded
-  int64_t commands_malformed = 0;  // messages that failed to decode
+  int64_t commands_received = 0;   // HEXAPOD_JOINT_CMD messages, decoded or not
   int64_t commands_stale = 0;      // lockstep: answers for another state tick, ignored
+  // Refused before the core by reason (bus/command_gate.h): undecodable_*, auth_*,
+  // other_controller, no_controller_id.
+  std::map<std::string, int64_t> refused;
+  int64_t controller_takeovers = 0;
 };
+
+/// Every refused command by reason: the shell's (run.refused) and the core's (non_finite,
+/// outside_limits).
+std::map<std::string, int64_t> CoreRejects(const Simulator& sim, const RunInfo& run);
+
+/// The line printed at start: model, start pose, physics, control, mode, speed, seed.
+std::string StartLine(const Simulator& sim, const SimConfig& config, const std::string& start,
+                      bool lockstep, double speed);
 
 /// Real-time factor: sim time / wall time (0 when no wall time passed).
 double RealTimeFactor(double sim_time_s, double wall_time_s);

@@ -89,7 +89,8 @@ struct MappingConfig {
 /// bound twice.
 MappingConfig ParseMappingConfig(std::string_view toml_text, std::string_view source);
 MappingConfig LoadMappingConfig(const std::string& path);
-/// $HEXAPOD_TELEOP_MAPPING if set, else the repository's teleop/config/xbox360.toml.
+/// $HEXAPOD_TELEOP_MAPPING if set, else the shipped share/hexapod/teleop/xbox360.toml
+/// (teleop/config/xbox360.toml; robot_model/data_files.h).
 std::string DefaultMappingPath();
 
 /// Start values and limits taken from the robot description (its [gait] table).

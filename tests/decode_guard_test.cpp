@@ -167,6 +167,7 @@ TEST(DecodeGuardTest, EveryWindowAtEveryBoundaryIsRejectedOrDecodesExactly) {
   ExpectBoundariesSafe<gps_t>();
   ExpectBoundariesSafe<sim_truth_t>();
   ExpectBoundariesSafe<servo_status_t>();
+  ExpectBoundariesSafe<sim_status_t>();
   ExpectBoundariesSafe<hexapod_test::probe_t>();
 }
 

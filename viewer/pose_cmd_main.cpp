@@ -2,7 +2,7 @@
 // HEXAPOD_JOINT_CMD, ramping to it from where the robot is, then holding it. A documentation
 // tool: make_pictures.sh uses it to put the simulated robot into the body poses of the
 // paper's Figs. 5-7 when no gait controller runs. Never run it beside hexapod-gait (two
-// commanders on one channel).
+// controllers on one channel: the servos follow whichever holds their lock).
 
 
 #include <CLI/CLI.hpp>
@@ -10,11 +10,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
-#include "bus/flags.h"
+#include "bus/bus_auth.h"
 #include "bus/channels.h"
+#include "bus/flags.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
+#include "bus/robot_channels.h"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "robot_model/description.h"
@@ -22,7 +25,8 @@
 #include "viewer/preview.h"
 
 int main(int argc, char** argv) {
-  std::string lcm_url, config = hexapod::DefaultConfigPath(), pose;
+  hexapod::bus::BusFlags bus_flags;
+  std::string config = hexapod::DefaultConfigPath(), pose;
   double ramp_s = 1.5, hold_s = 0, rate_hz = 50;
   CLI::App app{
       "hexapod-pose-cmd: ramps the robot to a pose computed from the kinematics and holds it,\n"
@@ -32,7 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("pose", pose, "pose name")
       ->required()
       ->check(CLI::IsMember(hexapod::viewer::PreviewNames()));
-  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
+  hexapod::bus::AddBusFlags(app, &bus_flags);
+  hexapod::bus::AddAuthFlags(app, &bus_flags);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   app.add_option("--ramp", ramp_s, "seconds to move from the start pose to the target")
       ->check(hexapod::bus::FiniteRange(0.0, 60.0))
@@ -49,7 +54,9 @@ int main(int argc, char** argv) {
   try {
     const hexapod::RobotKinematics kin(hexapod::LoadRobotDescription(config));
     const auto target = hexapod::viewer::MakePreview(kin, pose).q;
-    std::unique_ptr<lcm::LCM> lcm(hexapod::bus::OpenLcm(lcm_url));
+    const hexapod::bus::BusAuth auth = hexapod::bus::ResolveAuth(bus_flags);
+    const hexapod::bus::RobotChannels ch(bus_flags.robot);
+    std::unique_ptr<lcm::LCM> lcm(hexapod::bus::OpenLcm(bus_flags.lcm_url));
     hexapod::bus::InstallStopHandlers();
 
     // Start where the robot is, so the ramp is bumpless.
@@ -57,7 +64,7 @@ int main(int argc, char** argv) {
     bool heard = false;
     {
       hexapod::bus::Inbox<hexapod::joint_state_t> states(
-          *lcm, hexapod::channels::kJointState, [&](const hexapod::joint_state_t& m) {
+          *lcm, ch(hexapod::channels::kJointState), [&](const hexapod::joint_state_t& m) {
             if (heard) return;
             for (int i = 0; i < 18; ++i) {
               if (!m.valid[i] || !std::isfinite(m.position[i])) return;
@@ -79,7 +86,10 @@ int main(int argc, char** argv) {
     const int64_t period_us = static_cast<int64_t>(1e6 / rate_hz);
     const int64_t t0 = hexapod::bus::MonotonicMicros();
     hexapod::bus::Pacer pacer(period_us);
+    std::optional<hexapod::bus::Signer> signer;
+    if (auth.key) signer.emplace(*auth.key, hexapod::bus::WallTimeMicros());
     hexapod::joint_cmd_t cmd{};
+    cmd.controller_id = hexapod::bus::RandomId();  // a controller to the servos' lock
     cmd.period_s = period_us * 1e-6;
     cmd.teleop_seq = -1;
     cmd.state_tick = -1;
@@ -91,7 +101,9 @@ int main(int argc, char** argv) {
       cmd.utime = hexapod::bus::WallTimeMicros();
       cmd.tick = tick;
       for (int i = 0; i < 18; ++i) cmd.position[i] = q[i];
-      lcm->publish(hexapod::channels::kJointCmd, &cmd);
+      const std::string channel = ch(hexapod::channels::kJointCmd);
+      if (signer) signer->Sign(&cmd, channel, hexapod::bus::WallTimeMicros());
+      lcm->publish(channel, &cmd);
       pacer.WaitAndHandle(*lcm);
     }
   } catch (const hexapod::ConfigError& e) {

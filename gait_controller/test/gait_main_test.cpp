@@ -40,7 +40,7 @@ const RobotDescription& Robot() {
 // The process under test (stopped with SIGTERM and reaped on destruction).
 std::unique_ptr<test::ChildProcess> Gait(std::vector<std::string> args) {
   args.insert(args.begin(), kBin);
-  return std::make_unique<test::ChildProcess>(args, test::ChildProcess::Options{.capture = false});
+  return std::make_unique<test::ChildProcess>(args, test::ChildProcess::Options{.capture = false, .env = {}});
 }
 
 struct Bus {
@@ -324,7 +324,7 @@ TEST(GaitMainTest, FloodOfBadMessagesLeavesItRunningCountingAndSafe) {
 // then wait for the joint command answering it. Returns the encoded commands.
 std::vector<std::vector<uint8_t>> LockstepRun(int ticks) {
   Bus b;
-  const auto p = Gait({"--lockstep"});
+  const auto p = Gait({"--lockstep", "--controller-id", "c0ffee"});
   // Tick 0 (no teleop yet): repeat the state until the controller is up and answers.
   const bool up = b.PumpUntil(
       [&] {

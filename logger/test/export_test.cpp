@@ -98,10 +98,12 @@ TEST_F(ExportTest, JsonLinesHoldChannelLogTimeAndEveryFieldByName) {
     const joint_cmd_t cmd = Command(t);
     std::vector<std::string> keys;
     for (const auto& item : j.items()) keys.push_back(item.key());
-    EXPECT_EQ(keys, (std::vector<std::string>{"channel", "log_utime", "utime", "tick", "period_s",
-                                              "teleop_seq", "teleop_utime", "teleop_sender",
-                                              "state_tick", "sim_state_seq", "hw_state_seq", "position",
-                                              "torque_enable"}));
+    EXPECT_EQ(keys, (std::vector<std::string>{"channel", "log_utime", "utime", "controller_id", "tick",
+                                              "period_s", "teleop_seq", "teleop_utime",
+                                              "teleop_sender", "state_tick", "sim_state_seq",
+                                              "hw_state_seq", "position", "torque_enable",
+                                              "auth_key_id", "auth_epoch", "auth_counter",
+                                              "auth_tag"}));
     EXPECT_EQ(j["channel"], channels::kJointCmd);
     EXPECT_EQ(j["log_utime"], 100 + t);
     EXPECT_EQ(j["tick"], t);
@@ -140,17 +142,19 @@ TEST_F(ExportTest, CsvFlattensArraysWithIndices) {
   const auto lines = Lines(Export(channels::kJointCmd, ExportFormat::kCsv));
   ASSERT_EQ(lines.size(), 4u);
   // The sender holds a comma and quotes: quoted CSV; check the header and numbers only.
-  EXPECT_EQ(lines[0].rfind("channel,log_utime,utime,tick,period_s,teleop_seq,teleop_utime,"
+  EXPECT_EQ(lines[0].rfind("channel,log_utime,utime,controller_id,tick,period_s,teleop_seq,teleop_utime,"
                            "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_0,"
                            "position_1,",
                            0),
             0u)
       << lines[0];
-  EXPECT_NE(lines[0].find(",position_17,torque_enable"), std::string::npos);
-  EXPECT_EQ(Split(lines[0]).size(), 2u + 9u + 18u + 1u);
+  EXPECT_NE(lines[0].find(",position_17,torque_enable,auth_key_id,auth_epoch,auth_counter,"
+                          "auth_tag_0,"),
+            std::string::npos);
+  EXPECT_EQ(Split(lines[0]).size(), 2u + 10u + 18u + 1u + 3u + 32u);
   EXPECT_NE(lines[1].find(",\"pad, \"\"one\"\"\","), std::string::npos) << lines[1];
-  EXPECT_EQ(lines[2].rfind("HEXAPOD_JOINT_CMD,101,5010000,1,0.01,41,", 0), 0u) << lines[2];
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 5), ",true");
+  EXPECT_EQ(lines[2].rfind("HEXAPOD_JOINT_CMD,101,5010000,0,1,0.01,41,", 0), 0u) << lines[2];
+  EXPECT_NE(lines[2].find(",true,0,0,0,0,"), std::string::npos) << "unsigned: zero envelope";
 }
 
 TEST_F(ExportTest, CsvVariableLengthArraysTakeTheLongestInstance) {

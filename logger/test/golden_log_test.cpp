@@ -50,7 +50,8 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
     ASSERT_EQ(cmd.decode(ev->data, 0, ev->size), ev->size);
     tick = cmd.tick;
     const int64_t data_at = ev->offset + 28 + static_cast<int64_t>(ev->channel.size());
-    flip_at = data_at + ev->size - 1 /*torque_enable*/ - 8 * (17 - 4) - 1;
+    const int after_position = 1 /*torque_enable*/ + 3 * 8 + 32 /*auth envelope*/;
+    flip_at = data_at + ev->size - after_position - 8 * (17 - 4) - 1;
   }
   ASSERT_GE(flip_at, 0);
   bytes[flip_at] ^= 0x01;

@@ -60,6 +60,7 @@ std::map<std::string, std::vector<FieldShape>> ParseLcmFiles() {
 template <class T>
 std::string LcmTypeName() {
   if constexpr (std::is_same_v<T, int8_t>) return "int8_t";
+  if constexpr (std::is_same_v<T, uint8_t>) return "byte";
   if constexpr (std::is_same_v<T, int16_t>) return "int16_t";
   if constexpr (std::is_same_v<T, int32_t>) return "int32_t";
   if constexpr (std::is_same_v<T, int64_t>) return "int64_t";
@@ -175,6 +176,13 @@ std::vector<uint8_t> Encoded(int n) {
     msg.voltage.assign(n, 11.1);
     msg.load.assign(n, 0.1);
     msg.hardware_error.assign(n, 0);
+    msg.num_rejects = n;
+    msg.reject_reason.assign(n, "outside_limits");
+    msg.reject_count.assign(n, 2);
+  } else if constexpr (std::is_same_v<T, sim_status_t>) {
+    msg.num_rejects = n;
+    msg.reject_reason.assign(n, "other_controller");
+    msg.reject_count.assign(n, 2);
   }
   std::vector<uint8_t> buf(msg.getEncodedSize());
   EXPECT_EQ(msg.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));

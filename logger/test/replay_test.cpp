@@ -74,7 +74,8 @@ TEST_P(ReplayTest, OneFlippedByteInALoggedCommandIsReported) {
   joint_cmd_t cmd;
   ASSERT_GT(cmd.decode(log_[i].data.data(), 0, static_cast<int>(log_[i].data.size())), 0);
   // The last byte of position[7] (a knee): flips the least significant mantissa bits.
-  const size_t position_7_end = log_[i].data.size() - 1 /*torque*/ - 8 * (17 - 7) - 1;
+  const size_t after_position = 1 /*torque*/ + 3 * 8 + 32 /*auth envelope*/;
+  const size_t position_7_end = log_[i].data.size() - after_position - 8 * (17 - 7) - 1;
   log_[i].data[position_7_end] ^= 0x01;
   testing::WriteLog(path_, log_);
   const ReplayResult r = Run(path_);
@@ -128,7 +129,8 @@ TEST_P(ReplayTest, ATeleopMessageMissingFromTheLogIsReported) {
 
 TEST_P(ReplayTest, WriteProducesALogThatReplaysAndRepairsADamagedOne) {
   const size_t i = CommandEvent(50);
-  log_[i].data[log_[i].data.size() - 20] ^= 0x40;
+  // A byte of position[15]: replay copies the auth envelope after the positions as logged.
+  log_[i].data[log_[i].data.size() - (1 + 3 * 8 + 32) - 20] ^= 0x40;
   testing::WriteLog(path_, log_);
   const std::string fixed = dir_.File("fixed.lcmlog");
   EXPECT_FALSE(Run(path_, {}, fixed).ok());

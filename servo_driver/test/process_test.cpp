@@ -118,6 +118,7 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
   cmd.teleop_seq = -1;
   cmd.state_tick = -1;
   cmd.period_s = 0.02;
+  cmd.controller_id = 0x5e570;  // the gate follows one non-zero controller id
   // Publishes commands at 50 Hz for `seconds` (or just listens when `send` is false).
   auto drive = [&](double seconds, bool send) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);

@@ -34,7 +34,7 @@ namespace {
 const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
 
 using hexapod::test::ChildProcess;
-const ChildProcess::Options kInheritOutput{.capture = false};
+const ChildProcess::Options kInheritOutput{.capture = false, .env = {}};
 
 std::string Bin() { return std::string(HEXAPOD_BIN_DIR) + "/hexapod-sim"; }
 
@@ -50,7 +50,9 @@ nlohmann::json ReadJson(const std::string& path) {
 // A stand-in for the gait controller in lockstep: answers every joint state of tick n with
 // the home pose plus a wiggle that depends on n only, state_tick = n, tick = 1000 + n.
 struct Controller {
-  enum class Mode { kAnswer, kSilent, kWrongTick };
+  // kTwoControllers: a second controller (another id) answers each state too, with a
+  // different pose; the simulator must follow only the first it heard.
+  enum class Mode { kAnswer, kSilent, kWrongTick, kTwoControllers };
   Mode mode = Mode::kAnswer;
   lcm::LCM* lcm = nullptr;
   std::vector<hexapod::joint_state_t> states;
@@ -63,6 +65,7 @@ struct Controller {
     states.push_back(s);
     if (mode == Mode::kSilent) return;
     hexapod::joint_cmd_t cmd{};
+    cmd.controller_id = 0x7e57;  // the simulator follows one non-zero controller id
     cmd.tick = 1000 + s.tick;
     cmd.utime = s.utime;
     cmd.period_s = 0.02;
@@ -72,6 +75,11 @@ struct Controller {
       cmd.position[i] =
           robot.home_rad[i % 3] + 0.05 * std::sin(0.1 * static_cast<double>(s.tick) + i);
     cmd.torque_enable = true;
+    lcm->publish(hexapod::channels::kJointCmd, &cmd);
+    if (mode != Mode::kTwoControllers || s.tick == 0) return;  // the first holds the lock
+    cmd.controller_id = 0x0dd;
+    cmd.tick = 5000 + s.tick;
+    for (int i = 0; i < hexapod::kNumJoints; ++i) cmd.position[i] = robot.home_rad[i % 3];
     lcm->publish(hexapod::channels::kJointCmd, &cmd);
   }
   void OnTruth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -140,6 +148,20 @@ TEST(SimLockstepTest, AnswersForAnotherTickAreStale) {
   EXPECT_EQ(s["commands"]["applied"], 0);
   EXPECT_EQ(s["commands"]["lockstep_timeouts"], 5);
   EXPECT_GE(s["commands"]["stale"].get<int>(), 5);
+}
+
+TEST(SimLockstepTest, FollowsOneControllerAndCountsTheOther) {
+  Controller c;
+  c.mode = Controller::Mode::kTwoControllers;
+  const nlohmann::json s = RunSim(c, {"--lockstep", "--duration", "1.0"}, TempPath("two"));
+  EXPECT_EQ(s["commands"]["applied"], 50);
+  EXPECT_EQ(s["commands"]["lockstep_timeouts"], 0);
+  // Most of its 50 answers (the last ones may come after the end).
+  EXPECT_GE(s["commands_refused"]["other_controller"].get<int>(), 45) << s.dump();
+  EXPECT_EQ(s["commands"]["controller_takeovers"], 0) << s.dump();
+  ASSERT_EQ(c.states.size(), 51u);
+  for (size_t n = 1; n < c.states.size(); ++n)  // never the other's ticks
+    EXPECT_EQ(c.states[n].cmd_tick, 1000 + static_cast<int64_t>(n) - 1);
 }
 
 TEST(SimLockstepTest, TwoRunsPublishBitIdenticalTruth) {

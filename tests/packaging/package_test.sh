@@ -34,7 +34,7 @@ programs() { sed -n 's|^\./usr/bin/\(..*\)|\1|p' "$work"/debs/"$1"_*.deb.files |
 expect_programs() {
   [ "$(programs "$1")" = "$2" ] || fail "$1 holds the programs '$(programs "$1")', expected '$2'"
 }
-expect_programs hexapod-common "hexapod-kin hexapod-launch hexapod-log hexapod-mission-report "
+expect_programs hexapod-common "hexapod-key hexapod-kin hexapod-launch hexapod-log hexapod-mission-report "
 expect_programs hexapod-robot "hexapod-gait hexapod-gait-offline hexapod-servo hexapod-servo-emu hexapod-twin-compare "
 expect_programs hexapod-sim "hexapod-sim "
 expect_programs hexapod-station "hexapod-spy hexapod-teleop hexapod-view "

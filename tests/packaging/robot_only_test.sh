@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Tests that a robot-only build (-DHEXAPOD_BUILD_SIM=OFF -DHEXAPOD_BUILD_STATION=OFF
 # -DHEXAPOD_BUILD_JAVA=OFF) needs neither SDL2, OpenGL, ODE nor Java: it is configured with
-# those packages made unfindable (pkg-config sees only lcm, libserial and what they require;
+# those packages made unfindable (pkg-config sees only lcm, libserial, libsodium and what they require;
 # CMake may not look for SDL2, OpenGL or Java at all), tests and benchmarks included, and its
 # build graph names none of them but has the robot's programs.
 #   robot_only_test.sh CMAKE   (HEXAPOD_SOURCE_DIR from ctest)
@@ -12,9 +12,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-# pkg-config's view: lcm and libserial, and the modules they require, nothing else.
+# pkg-config's view: lcm, libserial and libsodium, and the modules they require, nothing else.
 mkdir "$work/pc"
-todo=(lcm libserial)
+todo=(lcm libserial libsodium)
 while [ "${#todo[@]}" -gt 0 ]; do
   m=${todo[0]}
   todo=("${todo[@]:1}")

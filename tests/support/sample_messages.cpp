@@ -91,6 +91,18 @@ servo_status_t Sample() {
   m.load = {0.1, -0.1};
   m.hardware_error = {0, 0};
   m.last_event = "started";
+  m.num_rejects = 1;
+  m.reject_reason = {"outside_limits"};
+  m.reject_count = {3};
+  return m;
+}
+template <>
+sim_status_t Sample() {
+  sim_status_t m{};
+  m.controller_id = 42;
+  m.num_rejects = 2;
+  m.reject_reason = {"other_controller", "auth_unsigned"};
+  m.reject_count = {1, 2};
   return m;
 }
 }  // namespace hexapod::test

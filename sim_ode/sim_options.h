@@ -1,0 +1,35 @@
+#pragma once
+
+// hexapod-sim's command line: the options and the flags that set them.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "bus/flags.h"
+#include "robot_model/description.h"
+#include "sim_ode/sim_config.h"
+
+namespace hexapod::sim {
+
+struct Options {
+  std::string config = DefaultConfigPath();
+  std::string sim_config = DefaultSimConfigPath();
+  bus::BusFlags bus;
+  std::optional<double> speed;
+  bool lockstep = false;
+  double lockstep_timeout_s = 1.0;
+  double duration_s = 0;
+  std::string summary_path;
+  std::optional<uint64_t> seed;
+  std::optional<double> physics_rate_hz;
+  std::string stepper;
+  std::string start = "home";
+  bool quiet = false;
+};
+
+/// Adds every flag of hexapod-sim to `app`, each setting a field of `opt`.
+void AddSimFlags(CLI::App& app, Options* opt);
+
+}  // namespace hexapod::sim
