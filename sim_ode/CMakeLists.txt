@@ -4,7 +4,8 @@
 # hexapod_sim_lcm   translation between the core's values and the LCM messages (no socket)
 # hexapod-sim       the thin shell: flags, LCM, pacing / lockstep loop
 
-add_library(hexapod_sim_core STATIC sim_config.cpp servo.cpp sim_model.cpp simulator.cpp summary.cpp)
+add_library(hexapod_sim_core STATIC sim_config.cpp servo.cpp body_snapshot.cpp sim_model.cpp simulator.cpp
+  summary.cpp)
 target_include_directories(hexapod_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_sim_core PUBLIC hexapod_robot PkgConfig::ODE
   PRIVATE nlohmann_json::nlohmann_json)

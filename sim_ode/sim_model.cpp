@@ -1,5 +1,7 @@
 #include "sim_ode/sim_model.h"
 
+#include "sim_ode/body_snapshot.h"
+
 #include <ode/ode.h>
 
 #include <algorithm>
@@ -100,6 +102,16 @@ struct OdeModel::Impl {
   // its rows through the slow pivoting LCP path; apart, the hinge rows are factorised at once.
   std::array<dJointID, kNumJoints> motors{};
   std::array<dJointFeedback, kNumJoints> motor_feedback{};
+  std::array<double, kNumJoints> motor_limit_nm{};  // the servos' torque limits (SetMotor)
+  // Servo rows: dWorldStep factorises the rows bounded by +-infinity at once, with the
+  // hinges', and pays two triangular solves over the whole system per bounded row; the 18
+  // servo rows cost a fifth of a step. A servo below its limit is the same constraint
+  // without the bound, so each step is first solved with the servo rows unbounded; when a
+  // servo then needs more than its limit, the bodies go back and the step is solved again
+  // with the limits, and the following steps keep them until no servo is at its limit.
+  bool servo_at_limit = false;  // in the last step
+  int64_t resolved_steps = 0;   // steps solved again with the limits
+  std::unique_ptr<BodySnapshot> before_step;
   std::array<dGeomID, kNumLegs> foot_geoms{};
   struct GeomInfo {
     dGeomID geom;
@@ -220,6 +232,9 @@ OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const
   m.contact_buffer.resize(static_cast<size_t>(config.max_contacts));
   m.contact_feedback.resize(max_points);
   m.contact_leg.resize(max_points);
+  std::vector<dBodyID> bodies = {m.body};
+  for (const auto& leg_links : m.links) bodies.insert(bodies.end(), leg_links.begin(), leg_links.end());
+  m.before_step = std::make_unique<BodySnapshot>(std::move(bodies));
   m.Place(body_pose, q);
 }
 
@@ -248,9 +263,42 @@ void OdeModel::SetMotor(int joint, double velocity_rad_s, double max_torque_nm) 
   dJointID motor = impl_->motors.at(joint);
   dJointSetAMotorParam(motor, dParamVel, kMotorSign * velocity_rad_s);
   dJointSetAMotorParam(motor, dParamFMax, max_torque_nm);
+  impl_->motor_limit_nm.at(joint) = max_torque_nm;
 }
 
 void OdeModel::Step(double dt) {
+  Impl& m = *impl_;
+  const bool optimistic = m.config.stepper == Stepper::kStep && !m.servo_at_limit;
+  if (optimistic) {
+    m.before_step->Save();
+    for (int j = 0; j < kNumJoints; ++j)
+      if (m.motor_limit_nm[j] > 0) dJointSetAMotorParam(m.motors[j], dParamFMax, dInfinity);
+  }
+  CollideAndStep(dt);
+  // Torque each servo applied, against its limit (beyond it: the unbounded solve was wrong).
+  auto beyond = [&](double fraction) {
+    for (int j = 0; j < kNumJoints; ++j)
+      if (m.motor_limit_nm[j] > 0 && std::abs(JointTorque(j)) > fraction * m.motor_limit_nm[j])
+        return true;
+    return false;
+  };
+  if (optimistic) {
+    for (int j = 0; j < kNumJoints; ++j)
+      if (m.motor_limit_nm[j] > 0) dJointSetAMotorParam(m.motors[j], dParamFMax, m.motor_limit_nm[j]);
+    m.servo_at_limit = beyond(1.0);
+    if (m.servo_at_limit) {
+      m.before_step->Restore();
+      ++m.resolved_steps;
+      CollideAndStep(dt);
+    }
+  } else {
+    m.servo_at_limit = beyond(0.999);  // still (nearly) at a limit: stay bounded
+  }
+}
+
+int64_t OdeModel::ResolvedSteps() const { return impl_->resolved_steps; }
+
+void OdeModel::CollideAndStep(double dt) {
   Impl& m = *impl_;
   size_t used = 0;
   feet_ = {};

@@ -92,6 +92,10 @@ class OdeModel {
 
   /// Advances the world by `dt` seconds: collision, one ODE step, contact feedback.
   void Step(double dt);
+  /// Steps that were solved twice: first with the servo rows unbounded, which is exact as
+  /// long as no servo needs more than its torque limit, then again with the limits because
+  /// one did (sim_model.cpp, "servo rows").
+  int64_t ResolvedSteps() const;
 
   double JointAngle(int joint) const;  // rad, Table I convention
   double JointRate(int joint) const;   // rad/s
@@ -112,6 +116,8 @@ class OdeModel {
   Pose LinkPose(int leg, int link) const;
 
  private:
+  void CollideAndStep(double dt);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::array<FootContact, kNumLegs> feet_{};

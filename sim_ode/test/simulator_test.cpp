@@ -191,6 +191,8 @@ TEST(SimulatorTest, ServosRespectTheTorqueLimit) {
     for (double e : sim.observation().joints.effort) largest = std::max(largest, std::abs(e));
   }
   EXPECT_LE(largest, Robot().servo.stall_torque_nm * 1.001);
+  // Saturated steps are the ones solved again with the limits (sim_model.cpp, servo rows).
+  EXPECT_GT(sim.model().ResolvedSteps(), 0);
 }
 
 TEST(SimulatorTest, EffortBalancesTheFootForceAndTheLinkWeights) {
