@@ -19,6 +19,8 @@ packages=(
   gnuplot-nox iproute2 util-linux procps xvfb xauth libgl-dev libglu1-mesa-dev
   # the viewer's overlay text and PNG screenshots
   libsdl2-ttf-dev fonts-dejavu-core libpng-dev
+  # hexapod-sweep's Slurm test: a single-node cluster on localhost (munge comes with them)
+  slurmctld slurmd slurm-client
 )
 
 missing=()

@@ -28,6 +28,7 @@ commands=(
   "hexapod-log replay $log"
   "hexapod-log export $log"
   "hexapod-log plot $log"
+  "hexapod-sweep"
 )
 
 checked=0

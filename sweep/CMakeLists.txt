@@ -1,0 +1,31 @@
+# hexapod-sweep: grids of simulated missions, run locally or as a Slurm job array (README.md).
+#
+# hexapod_sweep  the library: axes, grid, settings over the configs, the in-process mission
+#                and its metrics, plan, point results, CSV, heatmap, Slurm script, and the
+#                sweep directory's files (no clock, no socket)
+# hexapod-sweep  the shell: flags, child processes for the points, progress line
+
+add_library(hexapod_sweep STATIC
+  axis.cpp grid.cpp settings.cpp stability_margin.cpp foot_slip.cpp metrics.cpp mission.cpp
+  sweep_plan.cpp point_result.cpp results_csv.cpp heatmap.cpp slurm_script.cpp sweep_dir.cpp)
+target_include_directories(hexapod_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hexapod_sweep PUBLIC hexapod_sim_lcm hexapod_gait_core hexapod_command_script
+  PRIVATE hexapod_log_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+add_executable(hexapod-sweep main.cpp local_run.cpp)
+target_link_libraries(hexapod-sweep PRIVATE hexapod_sweep hexapod_bus hexapod_flags)
+
+# The physics-rate study behind sim.physics.rate (sim_ode/README.md).
+add_executable(sim_rate_study bench/rate_study.cpp)
+target_link_libraries(sim_rate_study PRIVATE hexapod_sweep)
+
+if(HEXAPOD_BUILD_TESTS)
+  hexapod_add_test(NAME sweep_test SOURCES test/axis_test.cpp test/grid_settings_test.cpp
+    test/metrics_test.cpp test/files_test.cpp LIBS hexapod_sweep)
+  # The command line end to end: determinism, resume after a kill, the Slurm task's row.
+  hexapod_add_script_test(NAME sweep_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/sweep_cli_test.sh TIMEOUT 300)
+  add_dependencies(sweep_test hexapod-sweep)
+  # A 4-point sweep through a single-node Slurm on localhost; skipped where Slurm cannot run.
+  hexapod_add_script_test(NAME sweep_slurm_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/sweep_slurm_test.sh TIMEOUT 300)
+  set_tests_properties(sweep_slurm_test PROPERTIES SKIP_RETURN_CODE 77)
+endif()

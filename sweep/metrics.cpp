@@ -1,0 +1,159 @@
+// The figures of one mission, recorded tick by tick (sweep/metrics.h).
+#include "sweep/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sweep/stability_margin.h"
+
+namespace hexapod::sweep {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kGravity = 9.81;    // m/s^2, as in the simulator
+constexpr double kAirborneM = 1e-3;  // clearance above which a foot is in the air (walking_test)
+
+double Yaw(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+// Roll and pitch (Z-Y-X convention, rad) of a unit quaternion, as hexapod-log plot draws them.
+std::pair<double, double> RollPitch(const Eigen::Quaterniond& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+  const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
+  return {roll, pitch};
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> NamedMetrics(const MissionMetrics& m) {
+  auto d = [](int64_t v) { return static_cast<double>(v); };
+  return {{"distance_m", m.distance_m},
+          {"path_length_m", m.path_length_m},
+          {"walking_time_s", m.walking_time_s},
+          {"speed_m_s", m.speed_m_s},
+          {"heading_change_rad", m.heading_change_rad},
+          {"heading_error_rad", m.heading_error_rad},
+          {"roll_rms_rad", m.roll_rms_rad},
+          {"pitch_rms_rad", m.pitch_rms_rad},
+          {"max_tilt_rad", m.max_tilt_rad},
+          {"height_swing_m", m.height_swing_m},
+          {"min_stability_margin_m", m.min_stability_margin_m},
+          {"foot_slip_m", m.foot_slip_m},
+          {"energy_j", m.energy_j},
+          {"cost_of_transport", m.cost_of_transport},
+          {"swings", d(m.swings)},
+          {"touchdown_wait_ticks", d(m.touchdown_wait_ticks)},
+          {"touchdown_timeouts", d(m.touchdown_timeouts)},
+          {"not_lifted_pair_ticks", d(m.not_lifted_pair_ticks)},
+          {"link_contact_steps", d(m.link_contact_steps)},
+          {"rejected_commands", d(m.rejected_commands)},
+          {"duration_s", m.duration_s}};
+}
+
+std::vector<std::string> MetricNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : NamedMetrics(MissionMetrics{})) names.push_back(name);
+  return names;
+}
+
+MetricsRecorder::MetricsRecorder(const RobotDescription& robot, const sim::Simulator& sim)
+    : robot_(robot), slip_(robot.foot_radius_m) {
+  const sim::Truth& t = sim.observation().truth;
+  start_position_ = last_position_ = t.body.position;
+  start_yaw_ = last_yaw_ = Yaw(t.body.orientation);
+  min_height_m_ = std::numeric_limits<double>::infinity();
+  max_height_m_ = -std::numeric_limits<double>::infinity();
+  m_.min_stability_margin_m = std::numeric_limits<double>::infinity();
+}
+
+void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& teleop,
+                             const gait_status_t& st) {
+  const sim::Truth& t = sim.observation().truth;
+  const double dt = sim.period_s();
+  const double yaw = Yaw(t.body.orientation);
+  yaw_turned_ += std::remainder(yaw - last_yaw_, 2 * std::numbers::pi);
+  last_yaw_ = yaw;
+  const double step_m = (t.body.position - last_position_).head<2>().norm();
+  last_position_ = t.body.position;
+
+  const sim::OdeModel& model = sim.model();
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    slip_.Sample(leg, t.foot_contact[leg], t.foot_position[leg], model.LinkPose(leg, 2).orientation);
+  for (int j = 0; j < kNumJoints; ++j)
+    m_.energy_j += std::abs(model.JointTorque(j) * model.JointRate(j)) * dt;
+  last_status_ = st;
+  if (!st.walking) {
+    last_k_ = -1;
+    return;
+  }
+
+  ++walking_ticks_;
+  walking_path_m_ += step_m;
+  if (st.k == st.k_max && last_k_ != st.k_max) ++m_.swings;
+  last_k_ = st.k;
+  const auto [roll, pitch] = RollPitch(t.body.orientation);
+  roll_sq_ += roll * roll;
+  pitch_sq_ += pitch * pitch;
+  min_height_m_ = std::min(min_height_m_, t.body.position.z());
+  max_height_m_ = std::max(max_height_m_, t.body.position.z());
+
+  // The gait turns the lifted feet by the yaw rate over each sub-step (not while waiting for
+  // a touch-down); the body follows by lifted / standing of that (1/2 for the pair gait).
+  int lifted = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) lifted += st.lifted[leg] ? 1 : 0;
+  if (!st.awaiting_touchdown && lifted < kNumLegs)
+    commanded_turn_rad_ += teleop.yaw_rate * dt * lifted / (kNumLegs - lifted);
+
+  std::vector<Eigen::Vector2d> support;
+  bool exact = true;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    // On the ground: touching, or within 1 mm of it (a planted foot of the statically
+    // indeterminate stance may unload and hover a few tenths of a millimetre; it still
+    // stands where it is).
+    const bool touching = t.foot_contact[leg];
+    const double clearance = t.foot_position[leg].z() - robot_.foot_radius_m;
+    const bool in_air = !touching && clearance > kAirborneM;
+    if (!in_air) support.push_back(t.foot_position[leg].head<2>());
+    if (st.lifted[leg] ? (!in_air && !st.awaiting_touchdown) : in_air) exact = false;
+  }
+  if (!exact) ++m_.not_lifted_pair_ticks;
+  const Eigen::Vector2d com = CentreOfMass(robot_, model).head<2>();
+  m_.min_stability_margin_m = std::min(m_.min_stability_margin_m, StabilityMargin(support, com));
+}
+
+MissionMetrics MetricsRecorder::Finish(const sim::Simulator& sim) const {
+  MissionMetrics m = m_;
+  const sim::Statistics& stats = sim.statistics();
+  const Eigen::Vector3d end = sim.observation().truth.body.position;
+  m.duration_s = sim.time_s();
+  m.distance_m = (end - start_position_).head<2>().norm();
+  m.path_length_m = stats.distance_m;
+  m.walking_time_s = static_cast<double>(walking_ticks_) * sim.period_s();
+  m.heading_change_rad = yaw_turned_;
+  m.heading_error_rad = std::abs(yaw_turned_ - commanded_turn_rad_);
+  m.max_tilt_rad = stats.max_tilt_rad;
+  m.foot_slip_m = slip_.max_stance_slide_m();
+  m.touchdown_wait_ticks = last_status_.touchdown_wait_count;
+  m.touchdown_timeouts = last_status_.touchdown_timeout_count;
+  m.link_contact_steps = stats.non_foot_contact_steps;
+  if (walking_ticks_ > 0) {
+    const double n = static_cast<double>(walking_ticks_);
+    m.speed_m_s = walking_path_m_ / m.walking_time_s;
+    m.roll_rms_rad = std::sqrt(roll_sq_ / n);
+    m.pitch_rms_rad = std::sqrt(pitch_sq_ / n);
+    m.height_swing_m = max_height_m_ - min_height_m_;
+  } else {
+    m.speed_m_s = m.roll_rms_rad = m.pitch_rms_rad = m.height_swing_m = kNaN;
+    m.min_stability_margin_m = kNaN;
+  }
+  const double weight_n = robot_.TotalMassKg() * kGravity;
+  m.cost_of_transport = m.distance_m > 1e-3 ? m.energy_j / (weight_n * m.distance_m) : kNaN;
+  return m;
+}
+
+}  // namespace hexapod::sweep
