@@ -26,7 +26,7 @@ struct SimConfig {
   uint64_t seed = 1;  // seeds every random generator of the simulator
 
   // Physics.
-  double physics_rate_hz = 1000;     // fixed step = 1 / physics_rate_hz
+  double physics_rate_hz = 100;      // fixed step = 1 / physics_rate_hz (sim_rate_study)
   Stepper stepper = Stepper::kStep;  // dWorldStep (exact LCP) or dWorldQuickStep (iterative)
   int quickstep_iterations = 50;     // only for kQuickStep
   double quickstep_sor = 1.3;        // only for kQuickStep (over-relaxation w)

@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   std::vector<Variant> variants;
   auto add = [&](std::string name, auto edit) {
     SimConfig c;
+    c.physics_rate_hz = 1000;  // the variants' base rate, whatever the default
     edit(c);
     variants.push_back({std::move(name), c});
   };

@@ -84,7 +84,9 @@ TEST(SimConfigTest, BadValuesNameTheKeyAndTheValue) {
 TEST(SimConfigTest, StepsPerControlPeriod) {
   RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
   SimConfig c;
-  EXPECT_EQ(PhysicsStepsPerControlPeriod(robot, c), 20);  // 1 kHz / 50 Hz
+  EXPECT_EQ(PhysicsStepsPerControlPeriod(robot, c), 2);  // the default 100 Hz / 50 Hz
+  c.physics_rate_hz = 1000;
+  EXPECT_EQ(PhysicsStepsPerControlPeriod(robot, c), 20);
   c.physics_rate_hz = 1010;
   EXPECT_EQ(PhysicsStepsPerControlPeriod(robot, c), 20);  // rounded
   c.physics_rate_hz = 10;
