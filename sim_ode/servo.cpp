@@ -30,9 +30,13 @@ double ServoGoal(double commanded_rad, const ServoParams& servo, bool* clamped) 
   return goal;
 }
 
-double ServoVelocity(double goal_rad, double angle_rad, const ServoParams& servo) {
-  return std::clamp(servo.gain_per_s * (goal_rad - angle_rad), -servo.max_speed_rad_s,
-                    servo.max_speed_rad_s);
+double ServoVelocity(double goal_rad, double angle_rad, const ServoParams& servo,
+                     double step_s) {
+  // The loop's error decays as exp(-gain t): over a step of step_s that is the rate below,
+  // which tends to gain * error as the step shrinks.
+  const double gain =
+      step_s > 0 ? -std::expm1(-servo.gain_per_s * step_s) / step_s : servo.gain_per_s;
+  return std::clamp(gain * (goal_rad - angle_rad), -servo.max_speed_rad_s, servo.max_speed_rad_s);
 }
 
 }  // namespace hexapod::sim

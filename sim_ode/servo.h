@@ -26,8 +26,12 @@ double QuantiseToTicks(double angle_rad, double resolution_rad);
 /// outside the limits. Precondition: `commanded_rad` is finite (callers reject NaN first).
 double ServoGoal(double commanded_rad, const ServoParams& servo, bool* clamped);
 
-/// The joint rate the servo's position loop asks for: gain * (goal - angle), limited to
-/// +- max_speed. rad/s.
-double ServoVelocity(double goal_rad, double angle_rad, const ServoParams& servo);
+/// The joint rate the servo's position loop asks for over the next physics step of
+/// `step_s`, limited to +- max_speed, rad/s: the rate that takes the angle exactly where the
+/// continuous loop (error decaying as exp(-gain t)) would be at the step's end,
+/// (1 - exp(-gain step)) / step * (goal - angle); gain * (goal - angle) for step_s = 0. So
+/// the servo's response does not depend on the physics rate (sim_ode/README.md).
+double ServoVelocity(double goal_rad, double angle_rad, const ServoParams& servo,
+                     double step_s = 0);
 
 }  // namespace hexapod::sim

@@ -88,7 +88,8 @@ void Simulator::PhysicsStep() {
   for (int i = 0; i < kNumJoints; ++i) {
     const ServoParams& s = servo_[i % 3];
     if (torque_enable_) {
-      m.SetMotor(i, ServoVelocity(goal_[i], m.JointAngle(i), s), s.stall_torque_nm);
+      m.SetMotor(i, ServoVelocity(goal_[i], m.JointAngle(i), s, physics_step_s()),
+                 s.stall_torque_nm);
     } else {
       m.SetMotor(i, 0.0, config_.torque_off_friction_nm);
     }

@@ -1,5 +1,5 @@
 // Tests sim_ode/servo.cpp: goal clamping and quantisation, and the rate the position loop
-// asks for.
+// asks for, the same response at every physics step.
 
 #include "sim_ode/servo.h"
 
@@ -54,6 +54,23 @@ TEST(ServoTest, VelocityIsProportionalThenSaturates) {
   EXPECT_DOUBLE_EQ(ServoVelocity(1.0, 0.0, s), s.max_speed_rad_s);
   EXPECT_DOUBLE_EQ(ServoVelocity(-1.0, 0.0, s), -s.max_speed_rad_s);
   EXPECT_DOUBLE_EQ(ServoVelocity(0.3, 0.3, s), 0.0);
+}
+
+TEST(ServoTest, OverAStepTheErrorDecaysAsTheContinuousLoopsWhateverTheStep) {
+  // Unsaturated, a step of dt at the commanded rate leaves the error the continuous loop
+  // leaves after dt, exp(-gain dt): ten steps of 1 ms end where one step of 10 ms ends.
+  const ServoParams s = Knee();
+  for (double dt : {0.0005, 0.001, 0.005, 0.01, 0.02}) {
+    const double error = 0.01;
+    const double after = error - ServoVelocity(error, 0.0, s, dt) * dt;
+    EXPECT_NEAR(after, error * std::exp(-s.gain_per_s * dt), 1e-15) << "dt " << dt;
+  }
+  double angle = 0;
+  for (int i = 0; i < 10; ++i) angle += ServoVelocity(0.01, angle, s, 0.001) * 0.001;
+  const double one_step = ServoVelocity(0.01, 0.0, s, 0.01) * 0.01;
+  EXPECT_NEAR(angle, one_step, 1e-15);
+  // The speed limit still holds.
+  EXPECT_DOUBLE_EQ(ServoVelocity(1.0, 0.0, s, 0.01), s.max_speed_rad_s);
 }
 
 }  // namespace
