@@ -18,6 +18,7 @@ target_link_libraries(hexapod-sweep PRIVATE hexapod_sweep hexapod_bus hexapod_fl
 # The physics-rate study behind sim.physics.rate (sim_ode/README.md).
 add_executable(sim_rate_study bench/rate_study.cpp)
 target_link_libraries(sim_rate_study PRIVATE hexapod_sweep)
+target_compile_definitions(sim_rate_study PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME sweep_test SOURCES test/axis_test.cpp test/grid_settings_test.cpp

@@ -50,6 +50,7 @@ std::vector<std::pair<std::string, double>> NamedMetrics(const MissionMetrics& m
           {"touchdown_wait_ticks", d(m.touchdown_wait_ticks)},
           {"touchdown_timeouts", d(m.touchdown_timeouts)},
           {"not_lifted_pair_ticks", d(m.not_lifted_pair_ticks)},
+          {"standing_foot_up_ticks", d(m.standing_foot_up_ticks)},
           {"link_contact_steps", d(m.link_contact_steps)},
           {"rejected_commands", d(m.rejected_commands)},
           {"duration_s", m.duration_s}};
@@ -89,6 +90,17 @@ void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& tele
   last_status_ = st;
   if (!st.walking) {
     last_k_ = -1;
+    // Standing (still or moving the body) with no foot lifted: all six must be on the ground.
+    bool any_lifted = false;
+    for (int leg = 0; leg < kNumLegs; ++leg) any_lifted |= st.lifted[leg];
+    if (st.mode == gait_status_t::MODE_STANDING && !any_lifted) {
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (!t.foot_contact[leg] && t.foot_position[leg].z() - robot_.foot_radius_m > kAirborneM) {
+          ++m_.standing_foot_up_ticks;
+          break;
+        }
+      }
+    }
     return;
   }
 

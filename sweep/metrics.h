@@ -40,6 +40,8 @@ struct MissionMetrics {
   int64_t touchdown_timeouts = 0;  // swings ended by the timeout, feet not measured down
   int64_t not_lifted_pair_ticks = 0;  // walking ticks at which the feet off the ground were
                                       // not exactly the lifted ones (sim_ode walking_test's rule)
+  int64_t standing_foot_up_ticks = 0;  // ticks standing with no foot lifted (standing still or
+                                       // moving the body) at which a foot was in the air
   int64_t link_contact_steps = 0;  // physics steps in which a link or the body touched the ground
   int64_t rejected_commands = 0;   // joint commands the simulator refused
 };

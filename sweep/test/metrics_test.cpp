@@ -91,6 +91,7 @@ TEST(MissionTest, AStraightWalkGoesStraightAndStaysBalanced) {
   EXPECT_LT(m.cost_of_transport, 10);
   EXPECT_GT(m.touchdown_wait_ticks, 0);
   EXPECT_EQ(m.not_lifted_pair_ticks, 0);
+  EXPECT_EQ(m.standing_foot_up_ticks, 0);
   EXPECT_EQ(m.link_contact_steps, 0);
   EXPECT_EQ(m.rejected_commands, 0);
 }
@@ -110,6 +111,7 @@ TEST(MissionTest, StandingHasNothingToMeasureWhileWalking) {
   EXPECT_TRUE(std::isnan(m.min_stability_margin_m));
   EXPECT_TRUE(std::isnan(m.cost_of_transport));
   EXPECT_LT(m.distance_m, 1e-3);
+  EXPECT_EQ(m.standing_foot_up_ticks, 0);  // six feet down throughout
 }
 
 TEST(MissionTest, TheSameSetupGivesTheSameBits) {
