@@ -41,8 +41,8 @@ PointResult Result(size_t index, double distance) {
   PointResult r;
   r.index = index;
   r.settings = PointSettings(Plan().axes, index);
-  for (const std::string& name : MetricNames()) r.metrics.emplace_back(name, 0.125);
-  r.metrics[0].second = distance;
+  for (const std::string& name : MetricNames())
+    r.metrics.emplace_back(name, name == "distance_m" || name == "speed_m_s" ? distance : 0.125);
   return r;
 }
 
@@ -112,7 +112,7 @@ TEST(HeatmapTest, OnlyForTwoAxesWithMissingPointsLeftBlank) {
   const auto files = HeatmapFiles(Plan().axes, {Result(0, 1.5), Result(3, 0.25)});
   ASSERT_EQ(files.count("heatmap.gp"), 1u);
   const std::string& data = files.at("heatmap.dat");
-  EXPECT_THAT(data, HasSubstr("\n0 0 1.5 "));
+  EXPECT_THAT(data, HasSubstr("\n0 0 1.5 "));  // the first panel: speed_m_s
   EXPECT_THAT(data, HasSubstr("\n1 1 0.25 "));
   EXPECT_THAT(data, HasSubstr("\n1 0 NaN "));  // point 2 (x 1, y 0) is missing
   const std::string& gp = files.at("heatmap.gp");
