@@ -36,7 +36,7 @@ expect_programs() {
 }
 expect_programs hexapod-common "hexapod-key hexapod-kin hexapod-launch hexapod-log hexapod-mission-report "
 expect_programs hexapod-robot "hexapod-gait hexapod-gait-offline hexapod-servo hexapod-servo-emu hexapod-twin-compare "
-expect_programs hexapod-sim "hexapod-sim "
+expect_programs hexapod-sim "hexapod-sim hexapod-sweep "
 expect_programs hexapod-station "hexapod-spy hexapod-teleop hexapod-view "
 expect_programs hexapod-dev ""
 grep -q '^\./usr/lib/systemd/system/hexapod-robot.service$' "$work"/debs/hexapod-robot_*.deb.files ||
