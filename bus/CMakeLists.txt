@@ -1,13 +1,18 @@
 # hexapod_bus: channel names, the one decode entry (decode.h) and the helpers every process's
 # LCM shell uses. hexapod_flags: the command-line helpers, for programs with or without LCM.
+# hexapod_auth: signatures and the command gate, pure (no socket), also for log replay.
 add_library(hexapod_flags STATIC flags.cpp)
 target_include_directories(hexapod_flags PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_flags PUBLIC CLI11::CLI11)
 
-add_library(hexapod_bus SHARED lcm_shell.cpp auth.cpp command_gate.cpp)
+add_library(hexapod_auth STATIC auth.cpp command_gate.cpp)
+set_target_properties(hexapod_auth PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(hexapod_auth PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hexapod_auth PUBLIC hexapod_lcmtypes PRIVATE PkgConfig::SODIUM)
+
+add_library(hexapod_bus SHARED lcm_shell.cpp)
 target_include_directories(hexapod_bus PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_flags
-  PRIVATE PkgConfig::SODIUM)
+target_link_libraries(hexapod_bus PUBLIC PkgConfig::LCM hexapod_lcmtypes hexapod_flags hexapod_auth)
 install(TARGETS hexapod_bus LIBRARY DESTINATION ${HEXAPOD_INSTALL_LIBDIR} COMPONENT common)
 add_executable(hexapod-key key_main.cpp)
 target_link_libraries(hexapod-key PRIVATE hexapod_bus)

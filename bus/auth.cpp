@@ -95,7 +95,7 @@ const char* AuthVerdictName(AuthVerdict v) {
 
 bool Verifier::TagMatches(const std::vector<uint8_t>& bytes, const std::string& channel,
                           const uint8_t (&tag)[32]) const {
-  const std::array<uint8_t, 32> expected = AuthTag(key_, bytes, channel);
+  const std::array<uint8_t, 32> expected = AuthTag(*key_, bytes, channel);
   return crypto_verify_32(expected.data(), tag) == 0;  // constant time
 }
 

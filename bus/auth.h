@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,9 +85,19 @@ class Signer {
   int64_t counter_ = 0;
 };
 
+/// How far a signed message's counter (the signer's wall clock) may be from the receiver's:
+/// the hosts' clocks must agree this well (NTP does on a LAN).
+inline constexpr int64_t kAuthWindowUs = 2'000'000;
+
 class Verifier {
  public:
-  Verifier(AuthKey key, int64_t window_us) : key_(std::move(key)), window_us_(window_us) {}
+  Verifier(AuthKey key, int64_t window_us)
+      : key_(std::move(key)), key_id_(key_->id()), window_us_(window_us) {}
+  /// Checks all but the tag, for a replay of a log without its key: a forged tag under the
+  /// right key id passes here, nothing else does.
+  static Verifier WithoutTags(int64_t key_id, int64_t window_us) {
+    return Verifier(std::nullopt, key_id, window_us);
+  }
   /// The verdict on a message of `sender` (the teleop sender, the controller id) received
   /// on `channel` at wall time `now_us`. Only kOk changes the replay state.
   template <class T>
@@ -95,8 +106,9 @@ class Verifier {
     bool zero_tag = true;
     for (uint8_t b : msg.auth_tag) zero_tag = zero_tag && b == 0;
     if (zero_tag && msg.auth_key_id == 0) return AuthVerdict::kUnsigned;
-    if (msg.auth_key_id != key_.id()) return AuthVerdict::kWrongKey;
-    if (!TagMatches(Signer::Unsigned(msg), channel, msg.auth_tag)) return AuthVerdict::kBadTag;
+    if (msg.auth_key_id != key_id_) return AuthVerdict::kWrongKey;
+    if (key_ && !TagMatches(Signer::Unsigned(msg), channel, msg.auth_tag))
+      return AuthVerdict::kBadTag;
     return CheckOrder(sender, msg.auth_epoch, msg.auth_counter, now_us);
   }
 
@@ -107,11 +119,14 @@ class Verifier {
     int64_t last = 0;
     std::deque<int64_t> recent;
   };
+  Verifier(std::optional<AuthKey> key, int64_t key_id, int64_t window_us)
+      : key_(std::move(key)), key_id_(key_id), window_us_(window_us) {}
   bool TagMatches(const std::vector<uint8_t>& bytes, const std::string& channel,
                   const uint8_t (&tag)[32]) const;
   AuthVerdict CheckOrder(const std::string& sender, int64_t epoch, int64_t counter, int64_t now_us);
 
-  AuthKey key_;
+  std::optional<AuthKey> key_;
+  int64_t key_id_;
   int64_t window_us_;
   std::map<std::string, Stream> streams_;
 };

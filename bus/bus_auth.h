@@ -10,10 +10,6 @@
 
 namespace hexapod::bus {
 
-/// How far a signed message's counter (the signer's wall clock) may be from the receiver's:
-/// the hosts' clocks must agree this well (NTP does on a LAN).
-inline constexpr int64_t kAuthWindowUs = 2'000'000;
-
 struct BusAuth {
   std::optional<AuthKey> key;  // set when signing and verifying
   bool required() const { return key.has_value(); }

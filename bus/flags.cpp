@@ -58,17 +58,22 @@ CLI::Option* AddLcmUrlFlag(CLI::App& app, std::string* url) {
                         "else LCM's own default)");
 }
 
-void AddBusFlags(CLI::App& app, BusFlags* f) {
-  AddLcmUrlFlag(app, &f->lcm_url);
-  app.add_option("--robot", f->robot,
-                 "the robot's name: its channels are NAME/HEXAPOD_... (default: none, the bare "
-                 "HEXAPOD_... names); robots with different names never see each other's "
-                 "messages")
+CLI::Option* AddRobotFlag(CLI::App& app, std::string* robot) {
+  return app
+      .add_option("--robot", *robot,
+                  "the robot's name: its channels are NAME/HEXAPOD_... (default: none, the bare "
+                  "HEXAPOD_... names); robots with different names never see each other's "
+                  "messages")
       ->check([](const std::string& name) {
         return IsValidRobotName(name) ? std::string()
                                       : std::string("a robot name is 1 to 32 of a-z, 0-9, '_' "
                                                     "and '-'");
       });
+}
+
+void AddBusFlags(CLI::App& app, BusFlags* f) {
+  AddLcmUrlFlag(app, &f->lcm_url);
+  AddRobotFlag(app, &f->robot);
 }
 
 void AddAuthFlags(CLI::App& app, BusFlags* f) {

@@ -26,6 +26,8 @@ struct BusFlags {
   std::string auth;      // "required" or "off"; "" = required with a key, else off
   double takeover_s = 0.5;  // receivers of joint commands: silence before another controller
 };
+/// Adds --robot NAME (bus/robot_channels.h), checked.
+CLI::Option* AddRobotFlag(CLI::App& app, std::string* robot);
 /// Adds --lcm-url and --robot.
 void AddBusFlags(CLI::App& app, BusFlags* flags);
 /// Adds --key and --auth (bus/auth.h; the key is loaded by ResolveAuth in bus/bus_auth.h).

@@ -19,9 +19,17 @@ class NumberedPublisher {
 
   /// Sets msg.seq to the next number and publishes it.
   void Publish(T msg) {
+    Publish(std::move(msg), [](T*, const std::string&) {});
+  }
+  /// The same, calling finish(&msg, channel) after numbering and before sending: the place
+  /// to sign (bus/auth.h), since a signature covers the sequence number.
+  template <class Finish>
+  void Publish(T msg, Finish&& finish) {
     msg.seq = next_seq_++;
+    finish(&msg, channel_);
     if (lcm_.publish(channel_, &msg) != 0) ++errors_;
   }
+  const std::string& channel() const { return channel_; }
   int64_t published() const { return next_seq_; }
   int64_t errors() const { return errors_; }  // publish calls LCM refused
 

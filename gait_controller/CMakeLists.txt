@@ -50,7 +50,7 @@ if(HEXAPOD_BUILD_TESTS)
   add_dependencies(gait_tools_test hexapod-kin hexapod-gait-offline)
 endif()
 
-add_executable(hexapod-gait gait_main.cpp)
+add_executable(hexapod-gait gait_main.cpp gait_shell.cpp)
 target_link_libraries(hexapod-gait PRIVATE hexapod_controller_flags hexapod_bus)
 install(TARGETS hexapod-gait COMPONENT robot)
 if(HEXAPOD_BUILD_TESTS)

@@ -2,7 +2,8 @@
 // and HEXAPOD_IMU; publishes HEXAPOD_JOINT_CMD and HEXAPOD_GAIT_STATUS once per tick, and its
 // settings on HEXAPOD_GAIT_CONFIG at the first tick and then once a second (for replay).
 // With a key, teleop commands must be signed and joint commands are (bus/auth.h). All logic
-// is in Controller (controller.h); this file parses flags, wires LCM and loops:
+// is in Controller (controller.h), the message handling in GaitShell (gait_shell.h); this
+// file parses flags, wires LCM and loops:
 //   wall clock (default): its own fixed-rate timer (bus::Pacer), utime = wall time;
 //   --lockstep: one tick per next simulator state (bus::SimClock), with state_tick = that
 //               state's tick and utime = its sim time.
@@ -22,98 +23,11 @@
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "bus/robot_channels.h"
-#include "bus/sim_clock.h"
-#include "gait_controller/controller.h"
 #include "gait_controller/controller_flags.h"
 #include "gait_controller/controller_lcm.h"
-
-namespace {
+#include "gait_controller/gait_shell.h"
 
 using namespace hexapod;
-
-class Shell {
- public:
-  Shell(lcm::LCM& lcm, gait::ControllerLcm& controller, gait_config_t config, bool lockstep,
-        const bus::RobotChannels& channels, const bus::BusAuth& auth)
-      : lcm_(lcm),
-        controller_(controller),
-        config_(std::move(config)),
-        lockstep_(lockstep),
-        ch_(channels) {
-    config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
-    if (auth.key) {
-      signer_.emplace(*auth.key, bus::WallTimeMicros());
-      verifier_.emplace(*auth.key, bus::kAuthWindowUs);
-    }
-  }
-
-  // A teleop command: verified when signatures are required, then to the controller.
-  void OnTeleop(const teleop_cmd_t& m) {
-    if (verifier_) {
-      const bus::AuthVerdict v =
-          verifier_->Verify(m, ch_(channels::kTeleop), m.sender, bus::WallTimeMicros());
-      if (v != bus::AuthVerdict::kOk) {
-        controller_.CountReject(std::string("teleop_auth_") + bus::AuthVerdictName(v));
-        return;
-      }
-    }
-    controller_.OnTeleop(m);
-  }
-
-  // Undecodable messages are counted by the controller, per channel and reason.
-  auto RejectAs(const char* what) {
-    return [this, what](bus::DecodeStatus s) {
-      controller_.CountReject(std::string(what) + "_" + bus::DecodeStatusName(s));
-    };
-  }
-
-  void OnJointState(const joint_state_t& m) {
-    if (!lockstep_) {
-      controller_.OnJointState(m);
-      return;
-    }
-    // Lockstep: each next simulator state triggers exactly one controller tick; a simulator
-    // state out of sequence is not the simulator's.
-    const bus::SimClock::Offer offer = sim_clock_.Accept(m.source, m.tick, m.utime);
-    if (offer == bus::SimClock::Offer::kOutOfSequence) {
-      controller_.CountReject("joint_state_out_of_sequence");
-      return;
-    }
-    controller_.OnJointState(m);
-    if (offer == bus::SimClock::Offer::kAdvanced) Tick(m.utime, m.tick);
-  }
-
-  void Tick(int64_t utime, int64_t state_tick = -1) {
-    joint_cmd_t cmd = controller_.Tick(tick_++, utime, state_tick);
-    if (cmd.tick % config_every_ == 0) {  // before the command, so a log has it first
-      config_.utime = cmd.utime;
-      config_.tick = cmd.tick;
-      lcm_.publish(ch_(channels::kGaitConfig), &config_);
-    }
-    if (controller_.started()) {
-      if (signer_) signer_->Sign(&cmd, ch_(channels::kJointCmd), bus::WallTimeMicros());
-      lcm_.publish(ch_(channels::kJointCmd), &cmd);
-    }
-    const gait_status_t status = controller_.Status();
-    lcm_.publish(ch_(channels::kGaitStatus), &status);
-  }
-
-  int64_t ticks() const { return tick_; }
-
- private:
-  lcm::LCM& lcm_;
-  gait::ControllerLcm& controller_;
-  gait_config_t config_;  // utime and tick set at each publication
-  bool lockstep_;
-  int64_t config_every_;  // ticks: once a second
-  int64_t tick_ = 0;
-  bus::SimClock sim_clock_;  // lockstep only
-  const bus::RobotChannels& ch_;
-  std::optional<bus::Signer> signer_;
-  std::optional<bus::Verifier> verifier_;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -171,7 +85,7 @@ int main(int argc, char** argv) {
   config_msg.auth_required = auth.required();
   config_msg.auth_key_id = auth.key_id();
   const bus::RobotChannels ch(bus_flags.robot);
-  Shell shell(*lcm, *controller, config_msg, lockstep, ch, auth);
+  gait::GaitShell shell(*lcm, *controller, config_msg, lockstep, ch, auth);
   bus::Inbox<teleop_cmd_t> teleop(
       *lcm, ch(channels::kTeleop), [&](const teleop_cmd_t& m) { shell.OnTeleop(m); },
       shell.RejectAs("teleop"));

@@ -35,12 +35,19 @@ int main(int argc, char** argv) {
       "hexapod-launch: start the processes of a machine role (share/hexapod/profiles/*.toml), "
       "prefix their output, restart crashed ones with back-off, stop them in order on "
       "Ctrl-C/SIGTERM (publishers first, loggers last)."};
-  std::string profile_arg, lcm_url, profiles_dir = hexapod::DataFile("profiles");
+  std::string profile_arg, profiles_dir = hexapod::DataFile("profiles");
   std::vector<std::string> var_args;
   bool dry_run = false;
   app.add_option("profile", profile_arg, "Profile name (sim, robot, station, twin) or path to a .toml file")
       ->required();
-  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
+  LaunchBus bus;
+  hexapod::bus::AddLcmUrlFlag(app, &bus.lcm_url);
+  hexapod::bus::AddRobotFlag(app, &bus.robot);
+  app.add_option("--key", bus.key_path,
+                 "signing key (hexapod-key new), handed to the processes with auth = true")
+      ->check(CLI::ExistingFile);
+  app.add_option("--auth", bus.auth, "handed on with --key: required or off")
+      ->check(CLI::IsMember({"required", "off"}));
   app.add_option("--var", var_args, "KEY=VALUE for {KEY} placeholders in the profile (repeatable)");
   app.add_option("--profiles-dir", profiles_dir, "Where profile names are looked up")->capture_default_str();
   app.add_flag("--dry-run", dry_run, "Print the commands and exit");
@@ -69,7 +76,7 @@ int main(int argc, char** argv) {
     for (const auto& p : profile.processes) {
       std::cout << p.name << ":";
       for (const auto& a : p.command) std::cout << " " << a;
-      if (p.pass_lcm_url && !lcm_url.empty()) std::cout << " --lcm-url " << lcm_url;
+      for (const auto& a : BusArgsFor(p, bus)) std::cout << " " << a;
       std::cout << "\n";
     }
     return 0;
@@ -79,5 +86,5 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   signal(SIGPIPE, SIG_IGN);
-  return Supervise(profile, lcm_url, [] { return g_signal.load(); }, Emit);
+  return Supervise(profile, bus, [] { return g_signal.load(); }, Emit);
 }

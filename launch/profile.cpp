@@ -118,6 +118,7 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     s.stop_last = BoolOr(*t, source, key, "stop_last", false);
     s.exit_stops_all = BoolOr(*t, source, key, "exit_stops_all", false);
     s.pass_lcm_url = BoolOr(*t, source, key, "lcm_url", true);
+    s.pass_auth = BoolOr(*t, source, key, "auth", false);
     p.processes.push_back(std::move(s));
   }
   for (const auto& [k, v] : builtins) known.erase(k);
@@ -158,6 +159,24 @@ double RestartDelay(const ProcessSpec& spec, bool failed, int crashes) {
   if (spec.restart == RestartPolicy::kOnFailure && !failed) return -1;
   const int doublings = std::clamp(crashes - 1, 0, 30);
   return std::min(spec.backoff_max_s, spec.backoff_initial_s * std::pow(2.0, doublings));
+}
+
+std::vector<std::string> BusArgsFor(const ProcessSpec& spec, const LaunchBus& bus) {
+  std::vector<std::string> args;
+  auto add = [&](const char* flag, const std::string& value) {
+    if (value.empty()) return;
+    args.push_back(flag);
+    args.push_back(value);
+  };
+  if (spec.pass_lcm_url) {
+    add("--lcm-url", bus.lcm_url);
+    add("--robot", bus.robot);
+  }
+  if (spec.pass_auth) {
+    add("--key", bus.key_path);
+    add("--auth", bus.auth);
+  }
+  return args;
 }
 
 }  // namespace hexapod::launch

@@ -14,7 +14,8 @@
 //   stop_last = false           # true for loggers: stopped after every publisher
 //   exit_stops_all = false      # true: when it exits with 0, stop the whole launch
 //   stop_timeout = 5.0          # s between SIGINT and SIGKILL
-//   lcm_url = true              # append --lcm-url URL when the launch has one
+//   lcm_url = true              # append --lcm-url URL and --robot NAME when the launch has them
+//   auth = false                # true: also append --key FILE and --auth MODE (signers/verifiers)
 //
 // A command's first word without a slash is looked up next to hexapod-launch (build/bin).
 // Built-in variables, usable in commands and in [vars] defaults, set by hexapod-launch:
@@ -44,8 +45,20 @@ struct ProcessSpec {
   bool stop_last = false;
   bool exit_stops_all = false;
   double stop_timeout_s = 5.0;
-  bool pass_lcm_url = true;
+  bool pass_lcm_url = true;  // and --robot
+  bool pass_auth = false;    // --key and --auth
 };
+
+/// The bus settings of a launch, handed on to its processes (BusArgsFor).
+struct LaunchBus {
+  std::string lcm_url;   // "" = none given
+  std::string robot;     // "" = the default robot
+  std::string key_path;  // "" = no key
+  std::string auth;      // "" = not given
+};
+
+/// The flags `spec` gets from `bus`, to append to its command.
+std::vector<std::string> BusArgsFor(const ProcessSpec& spec, const LaunchBus& bus);
 
 struct Profile {
   std::string name;

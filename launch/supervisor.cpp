@@ -6,7 +6,7 @@
 
 namespace hexapod::launch {
 
-int Supervise(const Profile& profile, const std::string& lcm_url,
+int Supervise(const Profile& profile, const LaunchBus& bus,
               const std::function<int()>& stop_signal, const EmitLine& emit) {
   auto Say = [&](const std::string& line) { emit("launch", line); };
   std::vector<Running> procs;
@@ -15,10 +15,7 @@ int Supervise(const Profile& profile, const std::string& lcm_url,
     r.spec = spec;
     r.argv = spec.command;
     r.argv[0] = ResolveProgram(r.argv[0]);
-    if (spec.pass_lcm_url && !lcm_url.empty()) {
-      r.argv.push_back("--lcm-url");
-      r.argv.push_back(lcm_url);
-    }
+    for (std::string& a : BusArgsFor(spec, bus)) r.argv.push_back(std::move(a));
     procs.push_back(std::move(r));
   }
   Say("profile " + profile.name + ": " + profile.description);

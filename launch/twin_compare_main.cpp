@@ -11,14 +11,16 @@
 #include "bus/channels.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
+#include "bus/robot_channels.h"
 #include "launch/twin_compare.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hexapod-twin-compare: pairs HEXAPOD_JOINT_STATE from the simulator and the servo "
                "driver by the command tick they executed and reports their divergence (radians)."};
-  std::string lcm_url, json_path;
+  std::string json_path;
+  hexapod::bus::BusFlags bus_flags;
   double duration_s = 0, report_period_s = 5;
-  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
+  hexapod::bus::AddBusFlags(app, &bus_flags);
   app.add_option("--duration", duration_s, "Stop after this many seconds (0 = until Ctrl-C)")
       ->check(hexapod::bus::FiniteRange(0.0, 1e9));
   app.add_option("--report-every", report_period_s, "Seconds between printed reports")
@@ -29,14 +31,14 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<lcm::LCM> lcm;
   try {
-    lcm.reset(hexapod::bus::OpenLcm(lcm_url));
+    lcm.reset(hexapod::bus::OpenLcm(bus_flags.lcm_url));
   } catch (const std::exception& e) {
     std::cerr << "hexapod-twin-compare: " << e.what() << "\n";
     return 1;
   }
   hexapod::launch::TwinComparer comparer;
   hexapod::bus::Inbox<hexapod::joint_state_t> states(
-      *lcm, hexapod::channels::kJointState,
+      *lcm, hexapod::bus::RobotChannels(bus_flags.robot)(hexapod::channels::kJointState),
       [&](const hexapod::joint_state_t& s) { comparer.Add(s); });
   hexapod::bus::InstallStopHandlers();
 

@@ -11,7 +11,7 @@ add_library(hexapod_log_core STATIC
   replay_compare.cpp
   replay.cpp)
 target_include_directories(hexapod_log_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_log_core PUBLIC hexapod_lcmtypes hexapod_controller_lcm hexapod_robot
+target_link_libraries(hexapod_log_core PUBLIC hexapod_lcmtypes hexapod_controller_lcm hexapod_robot hexapod_auth
   PRIVATE nlohmann_json::nlohmann_json)
 
 # The shell: log files in and out, gnuplot, the recorder's file handling.

@@ -8,8 +8,10 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "bus/flags.h"
+#include "bus/auth.h"
 #include "bus/channels.h"
+#include "bus/flags.h"
+#include "bus/robot_channels.h"
 #include "gait_controller/controller_flags.h"
 #include "logger/export.h"
 #include "logger/gnuplot.h"
@@ -57,6 +59,8 @@ int Main(int argc, char** argv) {
   record->add_option("--channels", rec.channels,
                      "Regular expression of the channels to log (default: HEXAPOD_.*)");
   hexapod::bus::AddLcmUrlFlag(*record, &rec.lcm_url);
+  std::string record_robot;
+  hexapod::bus::AddRobotFlag(*record, &record_robot);
   record
       ->add_option("--split-mb", rec.split_mb,
                    "Start a new file (NAME.00, NAME.01, ...) when the current one exceeds this "
@@ -145,6 +149,7 @@ int Main(int argc, char** argv) {
   // replay
   std::string replay_log;
   ReplayOptions replay_options;
+  std::string replay_key_path;
   gait::ControllerFlags controller_flags;  // the recorded run's, where the log has none
   CLI::App* replay = app.add_subcommand(
       "replay",
@@ -160,6 +165,10 @@ int Main(int argc, char** argv) {
       ->add_option("--tolerance", replay_options.tolerance_rad,
                    "Accept joint positions within this many radians (0: byte for byte)")
       ->check(hexapod::bus::FiniteRange(0.0, 3.15));
+  replay->add_option("--key", replay_key_path,
+                     "The key of a log recorded with signed commands: checks the teleop tags "
+                     "too (without it, all but the tags)")
+      ->check(CLI::ExistingFile);
   std::string write_path;
   replay->add_option("--write", write_path,
                      "Write the log with the recomputed joint commands and gait status here "
@@ -168,7 +177,16 @@ int Main(int argc, char** argv) {
 
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
-  if (*record) return RunRecorder(rec);
+  if (*record) {
+    if (!record_robot.empty()) {
+      if (!rec.channels.empty()) {
+        std::cerr << "hexapod-log record: give --robot or --channels, not both\n";
+        return 2;
+      }
+      rec.channels = hexapod::bus::RobotChannels(record_robot).AllPattern();
+    }
+    return RunRecorder(rec);
+  }
   if (*summary) {
     std::cout << FormatSummary(Summarize(summary_log));
     return 0;
@@ -225,11 +243,13 @@ int Main(int argc, char** argv) {
     if (logged) {
       for (const CLI::Option* opt : replay->get_options()) {
         if (opt->count() > 0 && opt->get_name() != "--write" && opt->get_name() != "--tolerance" &&
+            opt->get_name() != "--key" &&
             opt->get_name() != "LOG" && opt->get_name() != "--config")
           std::printf("settings: %s given: overrides the log's\n", opt->get_name().c_str());
       }
     }
     gait::ApplyControllerFlags(*replay, controller_flags, /*only_given=*/logged, &cfg);
+    if (!replay_key_path.empty()) replay_options.key = hexapod::bus::AuthKey::Load(replay_key_path);
     const ReplayResult result = ReplayLog(log, robot, cfg, replay_options, write_path);
     const double cpu_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -115,7 +115,18 @@ ReplayResult Replay(const std::vector<LoggedEvent>& events, const ReplayInput& i
   recorded.controller_id = in.cmds.front().msg.controller_id;
   if (recorded.controller_id == 0) recorded.controller_id = config.controller_id;  // old logs
   gait::ControllerLcm controller(robot, recorded);
-  ReplayFeeder feeder(events, in, &controller);
+  std::optional<bus::Verifier> verifier;
+  if (in.gait_config && in.gait_config->auth_required) {
+    const int64_t key_id = in.gait_config->auth_key_id;
+    if (options.key && options.key->id() != key_id)
+      result.problems.push_back("--key is not the key the log was recorded with (key id " +
+                                std::to_string(options.key->id()) + ", the log's " +
+                                std::to_string(key_id) + "): tags not checked");
+    verifier = options.key && options.key->id() == key_id
+                   ? bus::Verifier(*options.key, bus::kAuthWindowUs)
+                   : bus::Verifier::WithoutTags(key_id, bus::kAuthWindowUs);
+  }
+  ReplayFeeder feeder(events, in, &controller, std::move(verifier));
   feeder.StartUp();
   std::map<int64_t, std::vector<uint8_t>> status_by_tick;
   for (size_t c = 0; c < in.cmds.size(); ++c) {
@@ -152,6 +163,7 @@ ReplayResult Replay(const std::vector<LoggedEvent>& events, const ReplayInput& i
   result.states_fed = fed.states_fed;
   result.startup_ticks = fed.startup_ticks;
   result.teleop_skipped = fed.teleop_skipped;
+  result.teleop_refused = fed.teleop_refused;
   result.other_controller_cmds = in.other_controller_cmds;
   if (options.keep_recomputed) {
     for (const auto& st : in.statuses) {
@@ -180,6 +192,10 @@ std::string FormatReplay(const ReplayResult& r) {
   if (r.teleop_skipped > 0) {
     text += ", " + std::to_string(r.teleop_skipped) +
             " teleop messages logged before the controller ran skipped";
+  }
+  if (r.teleop_refused > 0) {
+    text += ", " + std::to_string(r.teleop_refused) +
+            " teleop messages refused by the signature check, as recorded";
   }
   if (r.other_controller_cmds > 0) {
     text += ", " + std::to_string(r.other_controller_cmds) +

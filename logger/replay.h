@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "bus/auth.h"
 #include "gait_controller/controller_lcm.h"
 #include "logger/replay_compare.h"
 #include "logger/replay_input.h"
@@ -45,6 +46,9 @@ namespace hexapod::logger {
 struct ReplayOptions {
   double tolerance_rad = 0;  // 0: byte for byte; > 0: positions within this, the rest exact
   bool keep_recomputed = false;  // fill ReplayResult::recomputed (for --write)
+  // A log recorded with signed teleop: with the key its tags are checked too; without it
+  // everything but the tags (key id, order, replays, age), as bus::Verifier::WithoutTags.
+  std::optional<bus::AuthKey> key;
 };
 
 struct ReplayResult {
@@ -57,6 +61,7 @@ struct ReplayResult {
   int64_t first_tick = -1, last_tick = -1;
   double period_s = 0;  // control period of the logged commands
   int64_t teleop_fed = 0, states_fed = 0, startup_ticks = 0;
+  int64_t teleop_refused = 0;            // failed the recorded controller's signature check
   int64_t teleop_skipped = 0;            // logged before the controller was running: never received
   int64_t other_controller_cmds = 0;     // another controller's commands in the log: not replayed
   std::vector<std::string> read_issues;  // damaged regions of the log file (the shell's)

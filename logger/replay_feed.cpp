@@ -6,8 +6,13 @@
 namespace hexapod::logger {
 
 ReplayFeeder::ReplayFeeder(const std::vector<LoggedEvent>& events, const ReplayInput& input,
-                           gait::ControllerLcm* controller)
-    : events_(events), in_(input), controller_(controller), state_fed_(input.states.size()) {
+                           gait::ControllerLcm* controller,
+                           std::optional<bus::Verifier> verifier)
+    : events_(events),
+      in_(input),
+      controller_(controller),
+      verifier_(std::move(verifier)),
+      state_fed_(input.states.size()) {
   for (const auto& s : in_.states) {
     log_has_sim_ |= s.msg.source == joint_state_t::SOURCE_SIM;
     log_has_hw_ |= s.msg.source == joint_state_t::SOURCE_HARDWARE;
@@ -19,6 +24,21 @@ void ReplayFeeder::FeedState(size_t i) {
   controller_->OnJointState(in_.states[i].msg);
   state_fed_[i] = true;
   ++counts_.states_fed;
+}
+
+void ReplayFeeder::FeedTeleop(size_t i) {
+  const Indexed<teleop_cmd_t>& t = in_.teleops[i];
+  if (verifier_) {
+    const LoggedEvent& ev = events_[t.index];
+    const bus::AuthVerdict v = verifier_->Verify(t.msg, ev.channel, t.msg.sender, ev.log_utime);
+    if (v != bus::AuthVerdict::kOk) {
+      controller_->CountReject(std::string("teleop_auth_") + bus::AuthVerdictName(v));
+      ++counts_.teleop_refused;
+      return;
+    }
+  }
+  controller_->OnTeleop(t.msg);
+  ++counts_.teleop_fed;
 }
 
 void ReplayFeeder::StartUp() {
@@ -54,8 +74,7 @@ void ReplayFeeder::StartUp() {
   startup_from_status_ = true;
   for (const Indexed<StatusStamp>* st : before) {
     while (teleop_next_ < in_.teleops.size() && in_.teleops[teleop_next_].index < st->index) {
-      controller_->OnTeleop(in_.teleops[teleop_next_++].msg);
-      ++counts_.teleop_fed;
+      FeedTeleop(teleop_next_++);
     }
     for (; state_next_ < in_.states.size() && in_.states[state_next_].index <= st->index;
          ++state_next_)
@@ -75,8 +94,7 @@ std::string ReplayFeeder::FeedTeleopFor(const joint_cmd_t& logged) {
   for (size_t i = teleop_next_; i < in_.teleops.size(); ++i) {
     if (!named(in_.teleops[i].msg)) continue;
     for (; teleop_next_ <= i; ++teleop_next_) {
-      controller_->OnTeleop(in_.teleops[teleop_next_].msg);
-      ++counts_.teleop_fed;
+      FeedTeleop(teleop_next_);
     }
     return "";
   }

@@ -5,9 +5,11 @@
 // rule holds). Pure: the controller is the core, the log is in memory.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bus/auth.h"
 #include "gait_controller/controller_lcm.h"
 #include "logger/replay_input.h"
 
@@ -18,13 +20,17 @@ struct FeedCounts {
   int64_t states_fed = 0;
   int64_t startup_ticks = 0;
   int64_t teleop_skipped = 0;  // logged before the controller was running: never received
+  int64_t teleop_refused = 0;  // failed the signature check the recorded controller made
 };
 
 class ReplayFeeder {
  public:
-  /// `controller` is fed and ticked through start-up; events and input are the log's.
+  /// `controller` is fed and ticked through start-up; events and input are the log's. With
+  /// `verifier` (a log recorded with signatures required), teleop is checked in feed order as
+  /// the recorded controller's shell did, at the logged receive time; refusals are counted
+  /// as its rejects.
   ReplayFeeder(const std::vector<LoggedEvent>& events, const ReplayInput& input,
-               gait::ControllerLcm* controller);
+               gait::ControllerLcm* controller, std::optional<bus::Verifier> verifier = {});
 
   /// The ticks before the first published command (from the logged statuses), with the
   /// inputs logged before each; on the wall clock, teleop logged before the controller ran
@@ -41,6 +47,7 @@ class ReplayFeeder {
 
  private:
   void FeedState(size_t i);
+  void FeedTeleop(size_t i);
   std::string FeedTeleopFor(const joint_cmd_t& logged);
   std::string FeedLockstepStateFor(const joint_cmd_t& logged);
   void FeedWallClockStatesFor(size_t c);
@@ -48,6 +55,7 @@ class ReplayFeeder {
   const std::vector<LoggedEvent>& events_;
   const ReplayInput& in_;
   gait::ControllerLcm* controller_;
+  std::optional<bus::Verifier> verifier_;
   size_t teleop_next_ = 0;
   size_t state_next_ = 0;
   std::vector<bool> state_fed_;  // joint states are fed once each

@@ -18,6 +18,8 @@
 #include <optional>
 #include <string>
 
+#include "bus/bus_auth.h"
+#include "bus/channels.h"
 #include "bus/flags.h"
 #include "bus/lcm_shell.h"
 #include "robot_model/description.h"
@@ -52,11 +54,13 @@ int Main(int argc, char** argv) {
       "(gamepad_t) at a fixed rate and at once on change. Layout and key table:\n"
       "teleop/README.md.",
       "hexapod-teleop"};
-  std::string lcm_url, config_path = DefaultConfigPath(), mapping_path = DefaultMappingPath();
+  bus::BusFlags bus_flags;
+  std::string config_path = DefaultConfigPath(), mapping_path = DefaultMappingPath();
   std::string device, controller_db, sender = DefaultSender(), script_path, virtual_path;
   double rate_hz = 50, max_rate_hz = 200;
   bool keyboard = false, sim_clock = false, list_devices = false, quiet = false, realtime = false;
-  hexapod::bus::AddLcmUrlFlag(app, &lcm_url);
+  bus::AddBusFlags(app, &bus_flags);
+  bus::AddAuthFlags(app, &bus_flags);
   app.add_option("--config", config_path,
                  "robot description TOML: start values and limits of stride and foot height")
       ->capture_default_str();
@@ -145,8 +149,12 @@ int Main(int argc, char** argv) {
     return 0;
   }
 
-  std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(lcm_url));
-  TeleopPublisher pub(*lcm, sender);
+  const bus::BusAuth auth = bus::ResolveAuth(bus_flags);
+  const bus::RobotChannels ch(bus_flags.robot);
+  std::optional<bus::Signer> signer;
+  if (auth.key) signer.emplace(*auth.key, bus::WallTimeMicros());
+  std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(bus_flags.lcm_url));
+  TeleopPublisher pub(*lcm, sender, ch, std::move(signer));
   ctx.lcm = lcm.get();
   ctx.pub = &pub;
   bus::InstallStopHandlers();
@@ -159,13 +167,15 @@ int Main(int argc, char** argv) {
       Log(std::string("--realtime: cannot use SCHED_FIFO (") + std::strerror(errno) +
           "); running with normal scheduling");
   }
-  if (!quiet) Log("sender '" + sender + "', " + std::to_string(rate_hz) + " Hz");
+  if (!quiet)
+    Log("sender '" + sender + "', " + std::to_string(rate_hz) + " Hz on " + pub.teleop_channel() +
+        (pub.signing() ? ", signed" : ""));
 
   int rc = 0;
   if (keyboard) {
     rc = RunKeyboard(ctx);
   } else if (script && sim_clock) {
-    SimTimeClock clock(*lcm, Stop, Log);
+    SimTimeClock clock(*lcm, ch(channels::kJointState), Stop, Log);
     Log("--sim-clock: following the simulator's time (HEXAPOD_JOINT_STATE, source SIM)");
     rc = RunScript(ctx, *script, clock);
     Log("followed " + std::to_string(clock.followed()) + " simulator states");

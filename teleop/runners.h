@@ -7,11 +7,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "bus/auth.h"
 #include "bus/publisher.h"
+#include "bus/robot_channels.h"
 #include "hexapod/gamepad_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "teleop/command_script.h"
@@ -23,13 +26,18 @@ namespace hexapod::teleop {
 /// Stamps every message with the sender and a utime, and numbers it per channel.
 class TeleopPublisher {
  public:
-  TeleopPublisher(lcm::LCM& lcm, std::string sender);
+  /// Publishes on `channels` (the robot's names); signs HEXAPOD_TELEOP when `signer` is set.
+  TeleopPublisher(lcm::LCM& lcm, std::string sender, const bus::RobotChannels& channels,
+                  std::optional<bus::Signer> signer);
   void Teleop(teleop_cmd_t cmd, int64_t utime);
   void Gamepad(gamepad_t raw, int64_t utime);
   int64_t errors() const { return teleop_.errors() + gamepad_.errors(); }
+  const std::string& teleop_channel() const { return teleop_.channel(); }
+  bool signing() const { return signer_.has_value(); }
 
  private:
   std::string sender_;
+  std::optional<bus::Signer> signer_;
   bus::NumberedPublisher<teleop_cmd_t> teleop_;
   bus::NumberedPublisher<gamepad_t> gamepad_;
 };

@@ -32,12 +32,12 @@ bool WallClock::WaitUntil(double t_s) {
   return !stop_();
 }
 
-SimTimeClock::SimTimeClock(lcm::LCM& lcm, std::function<bool()> stop,
-                           std::function<void(std::string)> log)
+SimTimeClock::SimTimeClock(lcm::LCM& lcm, const std::string& joint_state_channel,
+                           std::function<bool()> stop, std::function<void(std::string)> log)
     : lcm_(lcm),
       stop_(std::move(stop)),
       log_(std::move(log)),
-      states_(lcm, channels::kJointState, [this](const joint_state_t& m) { OnState(m); }) {}
+      states_(lcm, joint_state_channel, [this](const joint_state_t& m) { OnState(m); }) {}
 
 void SimTimeClock::OnState(const joint_state_t& m) {
   switch (clock_.Accept(m.source, m.tick, m.utime)) {

@@ -49,7 +49,9 @@ class WallClock : public TeleopClock {
 /// since the first one, Utime() its utime.
 class SimTimeClock : public TeleopClock {
  public:
-  SimTimeClock(lcm::LCM& lcm, std::function<bool()> stop, std::function<void(std::string)> log);
+  /// Follows the simulator's joint states on `joint_state_channel`.
+  SimTimeClock(lcm::LCM& lcm, const std::string& joint_state_channel, std::function<bool()> stop,
+               std::function<void(std::string)> log);
   bool Start() override;
   double Now() const override { return clock_.ElapsedS(); }
   int64_t Utime() const override { return clock_.now_utime(); }

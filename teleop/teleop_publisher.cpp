@@ -4,13 +4,20 @@
 
 namespace hexapod::teleop {
 
-TeleopPublisher::TeleopPublisher(lcm::LCM& lcm, std::string sender)
-    : sender_(std::move(sender)), teleop_(lcm, channels::kTeleop), gamepad_(lcm, channels::kGamepad) {}
+TeleopPublisher::TeleopPublisher(lcm::LCM& lcm, std::string sender,
+                                 const bus::RobotChannels& channels,
+                                 std::optional<bus::Signer> signer)
+    : sender_(std::move(sender)),
+      signer_(std::move(signer)),
+      teleop_(lcm, channels(channels::kTeleop)),
+      gamepad_(lcm, channels(channels::kGamepad)) {}
 
 void TeleopPublisher::Teleop(teleop_cmd_t cmd, int64_t utime) {
   cmd.utime = utime;
   cmd.sender = sender_;
-  teleop_.Publish(std::move(cmd));
+  teleop_.Publish(std::move(cmd), [this](teleop_cmd_t* m, const std::string& channel) {
+    if (signer_) signer_->Sign(m, channel, bus::WallTimeMicros());
+  });
 }
 
 void TeleopPublisher::Gamepad(gamepad_t raw, int64_t utime) {

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       "c contacts, o overlay, h help, s screenshot, q quit; drag orbit, right-drag pan, wheel "
       "zoom."};
   hexapod::bus::AddLcmUrlFlag(app, &opt.lcm_url);
+  hexapod::bus::AddRobotFlag(app, &opt.robot);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
   auto* shot = app.add_option("--screenshot", opt.screenshot,
                               "render off-screen after --after seconds, write this PNG and exit");

@@ -98,7 +98,8 @@ int RunViewer(const ViewerOptions& opt, const RobotDescription& robot) {
       return 1;
     }
     lcm_shell =
-        std::make_unique<ViewerLcm>(lcm.get(), &state, [] { return bus::MonotonicMicros(); });
+        std::make_unique<ViewerLcm>(lcm.get(), &state, [] { return bus::MonotonicMicros(); },
+                                    bus::RobotChannels(opt.robot));
   }
 
   SdlWindow sdl;

@@ -12,6 +12,7 @@ namespace hexapod::viewer {
 
 struct ViewerOptions {
   std::string lcm_url;             // "" = LCM's default
+  std::string robot;               // "" = the default robot (bus/robot_channels.h)
   std::string screenshot;          // non-empty: render once after `after_s`, write PNG, exit
   double after_s = 2.0;            // seconds of listening before the screenshot
   bool require_robot = false;      // screenshot: fail (exit 3) when nothing arrived to draw

@@ -4,25 +4,26 @@
 
 namespace hexapod::viewer {
 
-ViewerLcm::ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()> clock)
+ViewerLcm::ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()> clock,
+                     const bus::RobotChannels& ch)
     : lcm_(lcm),
       state_(state),
       clock_(std::move(clock)),
       joint_states_(
-          *lcm, channels::kJointState,
+          *lcm, ch(channels::kJointState),
           [this](const joint_state_t& m) { state_->OnJointState(m, clock_()); },
           CountAs(Channel::kJointStateSim)),
       truth_(
-          *lcm, channels::kSimTruth, [this](const sim_truth_t& m) { state_->OnSimTruth(m, clock_()); },
+          *lcm, ch(channels::kSimTruth), [this](const sim_truth_t& m) { state_->OnSimTruth(m, clock_()); },
           CountAs(Channel::kSimTruth)),
       imu_(
-          *lcm, channels::kImu, [this](const imu_t& m) { state_->OnImu(m, clock_()); },
+          *lcm, ch(channels::kImu), [this](const imu_t& m) { state_->OnImu(m, clock_()); },
           CountAs(Channel::kImu)),
       joint_cmds_(
-          *lcm, channels::kJointCmd, [this](const joint_cmd_t& m) { state_->OnJointCmd(m, clock_()); },
+          *lcm, ch(channels::kJointCmd), [this](const joint_cmd_t& m) { state_->OnJointCmd(m, clock_()); },
           CountAs(Channel::kJointCmd)),
       gait_status_(
-          *lcm, channels::kGaitStatus,
+          *lcm, ch(channels::kGaitStatus),
           [this](const gait_status_t& m) { state_->OnGaitStatus(m, clock_()); },
           CountAs(Channel::kGaitStatus)) {}
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
 
+#include "bus/robot_channels.h"
 #include "bus/inbox.h"
 #include "viewer/viewer_state.h"
 
@@ -15,7 +16,9 @@ namespace hexapod::viewer {
 class ViewerLcm {
  public:
   /// Subscribes on `lcm` (not owned); `clock` gives receive times, microseconds.
-  ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()> clock);
+  /// Subscribes to the channels of robot `ch` (bus/robot_channels.h).
+  ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()> clock,
+            const bus::RobotChannels& ch);
   ViewerLcm(const ViewerLcm&) = delete;
   ViewerLcm& operator=(const ViewerLcm&) = delete;
 

@@ -54,7 +54,7 @@ exit_stops_all = true
 restart = "no"
 )");
   Lines out;
-  EXPECT_EQ(Supervise(p, "", [] { return 0; }, out.Sink()), 0);
+  EXPECT_EQ(Supervise(p, {}, [] { return 0; }, out.Sink()), 0);
   EXPECT_EQ(out.Count("[script] done"), 1);
   EXPECT_EQ(out.Count("script finished: stopping the launch"), 1);
   ASSERT_LT(out.IndexOf("[pub] stopped"), out.all.size());
@@ -72,7 +72,7 @@ backoff_max = 0.2
 )");
   Lines out;
   const double t0 = Now();
-  Supervise(p, "", [&] { return Now() - t0 > 1.0 ? 2 : 0; }, out.Sink());
+  Supervise(p, {}, [&] { return Now() - t0 > 1.0 ? 2 : 0; }, out.Sink());
   EXPECT_GE(out.Count("crasher exited with code 3"), 3);  // 0.1 + 0.2 + 0.2 + ... in 1 s
   EXPECT_LE(out.Count("crasher exited with code 3"), 8);
   EXPECT_EQ(out.Count("restarting crasher in 0.1"), 1);
@@ -80,11 +80,16 @@ backoff_max = 0.2
   EXPECT_EQ(out.Count("received"), 1);
 }
 
-TEST(SupervisorTest, PassesTheLcmUrlToTheProcessesThatTakeIt) {
+TEST(SupervisorTest, PassesTheBusSettingsToTheProcessesThatTakeThem) {
   const Profile p = ProfileOf(R"(
 [[process]]
 name = "with"
 command = ["sh", "-c", "echo args $*", "sh"]
+restart = "no"
+[[process]]
+name = "signer"
+command = ["sh", "-c", "echo args $*", "sh"]
+auth = true
 restart = "no"
 [[process]]
 name = "without"
@@ -93,10 +98,16 @@ lcm_url = false
 restart = "no"
 )");
   Lines out;
-  Supervise(p, "udpm://239.255.76.67:7667?ttl=0", [] { return 0; }, out.Sink());
-  EXPECT_EQ(out.Count("[with] args --lcm-url udpm://239.255.76.67:7667?ttl=0"), 1);
+  const LaunchBus bus{.lcm_url = "udpm://239.255.76.67:7667?ttl=0", .robot = "a",
+                      .key_path = "/k.key", .auth = "required"};
+  Supervise(p, bus, [] { return 0; }, out.Sink());
+  EXPECT_EQ(out.Count("[with] args --lcm-url udpm://239.255.76.67:7667?ttl=0 --robot a"), 1);
+  EXPECT_EQ(out.Count("[with] args --lcm-url udpm://239.255.76.67:7667?ttl=0 --robot a --key"), 0);
+  EXPECT_EQ(out.Count("[signer] args --lcm-url udpm://239.255.76.67:7667?ttl=0 --robot a --key "
+                      "/k.key --auth required"),
+            1);
   EXPECT_EQ(out.Count("[without] args"), 1);
-  EXPECT_EQ(out.Count("[without] args --lcm-url"), 0);
+  EXPECT_EQ(out.Count("[without] args --"), 0);
   EXPECT_EQ(out.Count("no process left"), 1);
 }
 

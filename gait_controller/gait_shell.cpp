@@ -1,0 +1,72 @@
+// The gait controller process's shell (gait_shell.h).
+#include "gait_controller/gait_shell.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bus/channels.h"
+#include "bus/lcm_shell.h"
+
+namespace hexapod::gait {
+
+GaitShell::GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t config,
+                     bool lockstep, const bus::RobotChannels& channels, const bus::BusAuth& auth)
+    : lcm_(lcm), controller_(controller), config_(std::move(config)), lockstep_(lockstep),
+      ch_(channels) {
+  config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
+  if (auth.key) {
+    signer_.emplace(*auth.key, bus::WallTimeMicros());
+    verifier_.emplace(*auth.key, bus::kAuthWindowUs);
+  }
+}
+
+void GaitShell::OnTeleop(const teleop_cmd_t& m) {
+  if (verifier_) {
+    const bus::AuthVerdict v =
+        verifier_->Verify(m, ch_(channels::kTeleop), m.sender, bus::WallTimeMicros());
+    if (v != bus::AuthVerdict::kOk) {
+      controller_.CountReject(std::string("teleop_auth_") + bus::AuthVerdictName(v));
+      return;
+    }
+  }
+  controller_.OnTeleop(m);
+}
+
+std::function<void(bus::DecodeStatus)> GaitShell::RejectAs(const char* what) {
+  return [this, what](bus::DecodeStatus s) {
+    controller_.CountReject(std::string(what) + "_" + bus::DecodeStatusName(s));
+  };
+}
+
+void GaitShell::OnJointState(const joint_state_t& m) {
+  if (!lockstep_) {
+    controller_.OnJointState(m);
+    return;
+  }
+  // Lockstep: each next simulator state triggers exactly one controller tick; a simulator
+  // state out of sequence is not the simulator's.
+  const bus::SimClock::Offer offer = sim_clock_.Accept(m.source, m.tick, m.utime);
+  if (offer == bus::SimClock::Offer::kOutOfSequence) {
+    controller_.CountReject("joint_state_out_of_sequence");
+    return;
+  }
+  controller_.OnJointState(m);
+  if (offer == bus::SimClock::Offer::kAdvanced) Tick(m.utime, m.tick);
+}
+
+void GaitShell::Tick(int64_t utime, int64_t state_tick) {
+  joint_cmd_t cmd = controller_.Tick(tick_++, utime, state_tick);
+  if (cmd.tick % config_every_ == 0) {  // before the command, so a log has it first
+    config_.utime = cmd.utime;
+    config_.tick = cmd.tick;
+    lcm_.publish(ch_(channels::kGaitConfig), &config_);
+  }
+  if (controller_.started()) {
+    if (signer_) signer_->Sign(&cmd, ch_(channels::kJointCmd), bus::WallTimeMicros());
+    lcm_.publish(ch_(channels::kJointCmd), &cmd);
+  }
+  const gait_status_t status = controller_.Status();
+  lcm_.publish(ch_(channels::kGaitStatus), &status);
+}
+
+}  // namespace hexapod::gait

@@ -1,0 +1,54 @@
+#pragma once
+
+// The gait controller process's shell: hands each message to the controller (teleop verified
+// first when commands are signed), ticks it once per period or, in lockstep, once per next
+// simulator state, and publishes the command (signed with a key), the status and the
+// settings. Owns no clock or socket: gait_main.cpp gives it the LCM handle and the times.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "bus/auth.h"
+#include "bus/bus_auth.h"
+#include "bus/inbox.h"
+#include "bus/robot_channels.h"
+#include "bus/sim_clock.h"
+#include "gait_controller/controller_lcm.h"
+#include "hexapod/gait_config_t.hpp"
+
+namespace hexapod::gait {
+
+class GaitShell {
+ public:
+  GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t config, bool lockstep,
+            const bus::RobotChannels& channels, const bus::BusAuth& auth);
+
+  /// A teleop command: verified when signatures are required, then to the controller.
+  void OnTeleop(const teleop_cmd_t& m);
+  /// A joint state; in lockstep the next simulator state also ticks the controller.
+  void OnJointState(const joint_state_t& m);
+  /// Undecodable messages are counted by the controller, per channel and reason.
+  std::function<void(bus::DecodeStatus)> RejectAs(const char* what);
+  /// One control tick at `utime`: publishes the settings (once a second), the command, the status.
+  void Tick(int64_t utime, int64_t state_tick = -1);
+
+  int64_t ticks() const { return tick_; }
+
+ private:
+  lcm::LCM& lcm_;
+  ControllerLcm& controller_;
+  gait_config_t config_;  // utime and tick set at each publication
+  bool lockstep_;
+  int64_t config_every_;  // ticks: once a second
+  int64_t tick_ = 0;
+  bus::SimClock sim_clock_;  // lockstep only
+  const bus::RobotChannels& ch_;
+  std::optional<bus::Signer> signer_;
+  std::optional<bus::Verifier> verifier_;
+};
+
+}  // namespace hexapod::gait
