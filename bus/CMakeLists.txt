@@ -29,3 +29,9 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME bus_command_gate_test SOURCES test/command_gate_test.cpp
     LIBS hexapod_bus hexapod_test_support)
 endif()
+
+if(HEXAPOD_BUILD_BENCHMARKS)
+  # Sign and verify time per message (bus/README.md quotes it).
+  add_executable(auth_benchmark bench/auth_benchmark.cpp)
+  target_link_libraries(auth_benchmark PRIVATE hexapod_auth benchmark::benchmark)
+endif()

@@ -7,7 +7,8 @@
 #   b) joint command utime -> utime of the first hardware joint state whose cmd_tick is that
 #      command's: the driver wrote it with a Sync Write and read the servos back (an upper
 #      bound of "written to the bus").
-# Usage: launch/measure_latency.sh [SECONDS]   (needs a build in build/)
+# With KEY (hexapod-key new --out KEY), teleop, controller and driver sign and verify.
+# Usage: launch/measure_latency.sh [SECONDS [KEY]]   (needs a build in build/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
@@ -15,6 +16,8 @@ if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   exec "$root/tools/netns-run" "$0" "$@"
 fi
 secs=${1:-20}
+auth=()
+[ -n "${2:-}" ] && auth=(--key "$(cd "$(dirname "$2")" && pwd)/$(basename "$2")")
 bin="$root/build/bin"
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
@@ -22,9 +25,9 @@ printf '0 stand\n1 walk vx=0.03\n600 end\n' >"$work/walk.txt"
 "$bin/hexapod-servo-emu" --link "$work/tty" >/dev/null 2>&1 &
 "$bin/hexapod-log" record --dir "$work" --file l.lcmlog -q &
 logger=$!
-"$bin/hexapod-servo" --port "$work/tty" --ramp-time 1 --quiet &
-"$bin/hexapod-gait" --auto-stand >/dev/null 2>&1 &
-"$bin/hexapod-teleop" --script "$work/walk.txt" --quiet >/dev/null 2>&1 &
+"$bin/hexapod-servo" --port "$work/tty" --ramp-time 1 --quiet "${auth[@]}" &
+"$bin/hexapod-gait" --auto-stand "${auth[@]}" >/dev/null 2>&1 &
+"$bin/hexapod-teleop" --script "$work/walk.txt" --quiet "${auth[@]}" >/dev/null 2>&1 &
 sleep "$secs"
 kill -INT $(jobs -p | grep -v "^$logger$") 2>/dev/null || true
 sleep 1

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End to end, a shared LAN (issue 15), all on one multicast group and port:
+# End to end, a shared LAN, all on one multicast group and port:
 #  1. two robots, a and b, each a launched sim-mission: a's script walks, b's only stands;
 #     a walks and b does not, and each log holds its own robot's channels only;
 #  2. signed commands (--key): the mission walks and its log replays bit-exactly; with
@@ -84,6 +84,36 @@ awk -v s="$side" 'BEGIN { exit !(s < 0.02) }' || fail "the robot moved $side m s
 "$bin/hexapod-log" replay "$work/s2/mission.lcmlog" >"$work/replay_s2.txt" || { cat "$work/replay_s2.txt"; fail "the log with refused teleop does not replay"; }
 grep "refused" "$work/replay_s2.txt" || fail "replay did not apply the recorded refusals"
 
+# Signed messages with bits flipped, truncated, boundary values (hexapod-bus-fuzz --key): to
+# the controller on HEXAPOD_TELEOP and to the simulator on HEXAPOD_JOINT_CMD.
+"$bin/hexapod-sim" --key "$work/robot.key" --speed 1 --duration 4 --quiet --summary "$work/f.json" &
+sim=$!
+"$bin/hexapod-gait" --key "$work/robot.key" >"$work/gait_f.log" 2>&1 &
+gait=$!
+sleep 0.5
+"$bin/hexapod-bus-fuzz" --channel HEXAPOD_TELEOP --key "$work/robot.key" --count 3000 --rate 3000 \
+    --settle 0.5 --json "$work/fuzz_teleop.json" >/dev/null || fail "fuzzing signed teleop"
+"$bin/hexapod-bus-fuzz" --channel HEXAPOD_JOINT_CMD --key "$work/robot.key" --count 3000 --rate 3000 \
+    --settle 0.2 --json "$work/fuzz_cmd.json" >/dev/null || fail "fuzzing signed joint commands"
+wait "$sim" || fail "the simulator failed under fuzzed signed commands"
+kill -INT "$gait"; wait "$gait" || fail "the controller failed under fuzzed signed teleop"
+grep -o '"controller_rejects":{[^}]*}' "$work/fuzz_teleop.json"
+bad_teleop=$(grep -o '"teleop_auth_bad_tag":[0-9]*' "$work/fuzz_teleop.json" | cut -d: -f2)
+[ "${bad_teleop:-0}" -gt 100 ] || fail "the controller did not refuse forged teleop (${bad_teleop:-0})"
+bad_cmds=$(json_number "$work/f.json" auth_bad_tag)
+echo "forged: $bad_teleop teleop refused by the controller, $bad_cmds joint commands by the simulator"
+[ "${bad_cmds:-0}" -gt 100 ] || fail "the simulator did not refuse forged joint commands (${bad_cmds:-0})"
+# Signed traffic decodes in export, and the key is nowhere in the logs.
+"$bin/hexapod-log" export "$work/s1/mission.lcmlog" --channel HEXAPOD_TELEOP --format jsonl >"$work/teleop.jsonl"
+head -1 "$work/teleop.jsonl" >"$work/teleop1.json"
+grep -q '"auth_key_id":[1-9-]' "$work/teleop1.json" || { cat "$work/teleop1.json"; fail "export shows no signature on teleop"; }
+key_hex=$(awk '{ print $NF }' "$work/robot.key")  # "hexapod-key 1 HEX"
+[ ${#key_hex} -eq 64 ] || fail "cannot read the key file"
+for log in "$work/s1/mission.lcmlog" "$work/s2/mission.lcmlog"; do
+  od -An -tx1 -v "$log" | tr -d ' \n' | grep -qi "$key_hex" && fail "the key is in $log"
+  grep -a -q -i "$key_hex" "$log" && fail "the key (hex) is in $log"
+done
+
 # --- 3. Two controllers on one simulator ----------------------------------------------------
 mkdir -p "$work/c"
 "$bin/hexapod-log" record -q --dir "$work/c" --file two.lcmlog --channels 'HEXAPOD_GAIT_STATUS' &
@@ -107,4 +137,42 @@ echo "two controllers: refused ${other:-0} commands of the other, $takeovers tak
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "controller_id") c = i; if ($i == "other_controller_id") o = i }; next }
          $o != 0 { seen[$c] = 1 } END { n = 0; for (k in seen) n++; exit !(n == 2) }' "$work/status.csv" ||
   fail "not both controllers' status shows the other"
-echo "PASS: robots a and b apart; signed commands refused by reason and replayed; one controller followed of two"
+
+# --- 4. Two controllers on the servo driver: the goals on the emulator's bus never alternate --
+# The first controller holds the rest pose; the second would stand the robot up.
+"$bin/hexapod-servo-emu" --link "$work/tty" --state-file "$work/emu.json" >"$work/emu.log" 2>&1 &
+emu=$!
+while [ ! -e "$work/tty" ]; do sleep 0.05; done
+"$bin/hexapod-log" record -q --dir "$work/c" --file servo.lcmlog --channels 'HEXAPOD_(SERVO_STATUS|JOINT_CMD)' &
+logger=$!
+"$bin/hexapod-servo" --port "$work/tty" --ramp-time 0.5 >"$work/servo.log" 2>&1 &
+servo=$!
+"$bin/hexapod-gait" --controller-id a1 --no-auto-stand >"$work/gait3.log" 2>&1 &
+g1=$!
+sleep 2.5                                   # the driver ramps to the first controller's pose
+"$bin/hexapod-gait" --controller-id b2 --auto-stand >"$work/gait4.log" 2>&1 &
+g2=$!
+: >"$work/goals.txt"
+for _ in $(seq 30); do                      # 3 s: leg 1's knee goal, ten times a second
+  sed -n 's/.*"goal_position":\([0-9]*\),"hardware_error":0,"id":2,.*/\1/p' "$work/emu.json" >>"$work/goals.txt"
+  sleep 0.1
+done
+kill -INT "$g1" "$g2" "$servo"; wait "$g1" "$g2" "$servo" || true
+kill -INT "$logger"; wait "$logger" || true
+kill "$emu"; wait "$emu" || true
+goals=$(sort -u "$work/goals.txt" | tr '\n' ' ')
+echo "servo 2's goals while both controllers ran: $goals"
+[ "$(wc -l <"$work/goals.txt")" -ge 20 ] || fail "too few emulator samples"
+[ "$(sort -u "$work/goals.txt" | wc -l)" -eq 1 ] || fail "the goals changed while both controllers ran: $goals"
+# ... although the second commanded another pose: leg 1's knee, each controller's last command.
+"$bin/hexapod-log" export "$work/c/servo.lcmlog" --channel HEXAPOD_JOINT_CMD --format csv >"$work/cmds.csv"
+knees=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "controller_id") c = i; if ($i == "position_1") k = i }; next }
+                 { last[$c] = $k } END { printf "%.3f %.3f", last[161], last[178] }' "$work/cmds.csv")
+echo "leg 1 knee, last command of each controller: $knees rad"
+awk -v a="${knees% *}" -v b="${knees#* }" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d > 0.1) }' ||
+  fail "the second controller did not command another pose ($knees): the test shows nothing"
+"$bin/hexapod-log" export "$work/c/servo.lcmlog" --channel HEXAPOD_SERVO_STATUS --format jsonl | tail -1 >"$work/servo_status.json"
+grep -q '"controller_id":161,' "$work/servo_status.json" || { cat "$work/servo_status.json"; fail "the driver does not follow the first controller"; }
+grep -q '"controller_takeovers":0' "$work/servo_status.json" || fail "the driver changed controllers"
+grep -q '"other_controller"' "$work/servo_status.json" || fail "the driver's status does not count the other controller"
+echo "PASS: robots a and b apart; signed commands refused by reason and replayed; one controller followed of two, on the simulator and on the servos"

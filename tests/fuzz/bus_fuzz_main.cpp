@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bus/auth.h"
 #include "bus/channels.h"
 #include "bus/flags.h"
 #include "bus/inbox.h"
@@ -41,6 +42,7 @@ struct Options {
   std::string lcm_url;
   double settle_s = 1.0;
   std::string json_path;
+  std::string key_path;  // sign the valid message first: mutations are then forged signatures
 };
 
 // What the fuzzer hears while it floods.
@@ -75,13 +77,18 @@ class Watcher {
 
 // A valid encoding of the type published on `channel`, with `sender` as its sender when the
 // type has one and a sender is given (so that the variants impersonate the real publisher).
-std::vector<uint8_t> ValidSample(const std::string& channel, const std::string& sender) {
+// With `signer`, a type that carries a signature is signed (bus/auth.h).
+std::vector<uint8_t> ValidSample(const std::string& channel, const std::string& sender,
+                                 std::optional<bus::Signer>& signer) {
   std::vector<uint8_t> out;
   bus::ForEachMessageType([&]<class T>(const char* type_channel) {
     if (channel != type_channel) return false;
     T msg = test::Sample<T>();
     if constexpr (requires { msg.sender; }) {
       if (!sender.empty()) msg.sender = sender;
+    }
+    if constexpr (requires { msg.auth_tag; }) {
+      if (signer) signer->Sign(&msg, channel, bus::WallTimeMicros());
     }
     out = test::Encode(msg);
     return true;
@@ -91,7 +98,9 @@ std::vector<uint8_t> ValidSample(const std::string& channel, const std::string& 
 
 int Run(const Options& opt) {
   const RobotDescription robot = LoadRobotDescription(opt.config);
-  const std::vector<uint8_t> valid = ValidSample(opt.channel, opt.sender);
+  std::optional<bus::Signer> signer;
+  if (!opt.key_path.empty()) signer.emplace(bus::AuthKey::Load(opt.key_path), bus::WallTimeMicros());
+  const std::vector<uint8_t> valid = ValidSample(opt.channel, opt.sender, signer);
   if (valid.empty()) {
     std::fprintf(stderr, "hexapod-bus-fuzz: no message type is published on %s\n",
                  opt.channel.c_str());
@@ -210,6 +219,10 @@ int main(int argc, char** argv) {
       ->check(hexapod::bus::FiniteRange(0, 60))
       ->capture_default_str();
   app.add_option("--json", opt.json_path, "also write the report to FILE (one line)");
+  app.add_option("--key", opt.key_path,
+                 "sign the valid message with this key first (teleop and joint commands): the "
+                 "variants are then forged or stale signatures")
+      ->check(CLI::ExistingFile);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
   try {
     return hexapod::fuzz::Run(opt);
