@@ -6,14 +6,14 @@
 
 namespace hexapod::logger {
 
-LoadedLog LoadLog(const std::string& path) {
+LoadedLog LoadLog(const std::string& path, const std::string& robot) {
   LoadedLog log;
   LogReader reader(path);
   while (const Event* ev = reader.Next()) {
     log.events.push_back({ev->log_utime, ev->channel, {ev->data, ev->data + ev->size}});
   }
   for (const ReadIssue& issue : reader.issues()) log.issues.push_back(issue.what);
-  log.input = IndexLog(log.events);
+  log.input = IndexLog(log.events, bus::RobotChannels(robot));
   return log;
 }
 

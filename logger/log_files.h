@@ -24,7 +24,8 @@ struct LoadedLog {
 };
 
 /// Reads the whole log at `path`. Throws std::runtime_error naming the path when it cannot.
-LoadedLog LoadLog(const std::string& path);
+/// `robot`: whose channels replay uses (--robot; "" = the bare names).
+LoadedLog LoadLog(const std::string& path, const std::string& robot = "");
 
 /// Writes `events` as an LCM log at `path`. Throws std::runtime_error when it cannot.
 void WriteLog(const std::string& path, const std::vector<LoggedEvent>& events);

@@ -165,6 +165,8 @@ int Main(int argc, char** argv) {
       ->add_option("--tolerance", replay_options.tolerance_rad,
                    "Accept joint positions within this many radians (0: byte for byte)")
       ->check(hexapod::bus::FiniteRange(0.0, 3.15));
+  std::string replay_robot;
+  hexapod::bus::AddRobotFlag(*replay, &replay_robot);
   replay->add_option("--key", replay_key_path,
                      "The key of a log recorded with signed commands: checks the teleop tags "
                      "too (without it, all but the tags)")
@@ -223,7 +225,7 @@ int Main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const std::string description = config.empty() ? DefaultConfigPath() : config;
     RobotDescription robot = LoadRobotDescription(description);
-    const LoadedLog log = LoadLog(replay_log);
+    const LoadedLog log = LoadLog(replay_log, replay_robot);
     // The recorded run's settings (its HEXAPOD_GAIT_CONFIG when the controller published
     // one); flags given here override them one by one.
     RecordedSettings recorded = RecordedConfig(log.input, &robot, controller_flags.rate_hz);
@@ -243,7 +245,7 @@ int Main(int argc, char** argv) {
     if (logged) {
       for (const CLI::Option* opt : replay->get_options()) {
         if (opt->count() > 0 && opt->get_name() != "--write" && opt->get_name() != "--tolerance" &&
-            opt->get_name() != "--key" &&
+            opt->get_name() != "--key" && opt->get_name() != "--robot" &&
             opt->get_name() != "LOG" && opt->get_name() != "--config")
           std::printf("settings: %s given: overrides the log's\n", opt->get_name().c_str());
       }

@@ -10,7 +10,9 @@ int64_t FingerprintOf(const void* data, int size) {
   return static_cast<int64_t>(v);
 }
 
-std::string TypeForChannel(const std::string& channel) {
+std::string TypeForChannel(const std::string& channel_name) {
+  // A robot's channel (bus/robot_channels.h) has the type of its base name.
+  const std::string channel = channel_name.substr(channel_name.rfind('/') + 1);
   std::string found;
   ForEachMessageType([&]<class T>(const char* type_channel) {
     if (channel != type_channel) return false;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bus/robot_channels.h"
 #include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
@@ -49,6 +50,7 @@ struct ReplayInput {
 
 /// Decodes the events replay uses. Undecodable teleop, state and status events are left out
 /// (the controller's shell counted them as rejects); undecodable joint commands are listed.
-ReplayInput IndexLog(const std::vector<LoggedEvent>& events);
+/// `ch`: the robot whose channels to use (bus/robot_channels.h; the default robot's bare names).
+ReplayInput IndexLog(const std::vector<LoggedEvent>& events, const bus::RobotChannels& ch = {});
 
 }  // namespace hexapod::logger

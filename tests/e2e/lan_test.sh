@@ -34,6 +34,9 @@ grep -q "^a/HEXAPOD_JOINT_CMD " "$work/a_summary.txt" || { cat "$work/a_summary.
 grep -q "^b/\|^HEXAPOD_JOINT_CMD " "$work/a_summary.txt" && fail "a's log holds another robot's channels"
 
 [ "$(count_in "$work/b/mission.lcmlog" "a/HEXAPOD_")" -eq 0 ] || fail "b's log holds robot a's messages"
+"$bin/hexapod-log" replay --robot a "$work/a/mission.lcmlog" >"$work/replay_a.txt" || { cat "$work/replay_a.txt"; fail "robot a's log does not replay"; }
+"$bin/hexapod-log" export "$work/a/mission.lcmlog" --channel a/HEXAPOD_JOINT_CMD --format csv >"$work/a_cmds.csv"
+[ "$(wc -l <"$work/a_cmds.csv")" -gt 100 ] || fail "export of a/HEXAPOD_JOINT_CMD"
 
 # --- 2. Signed commands ---------------------------------------------------------------------
 "$bin/hexapod-key" new --out "$work/robot.key" >/dev/null
@@ -90,6 +93,8 @@ grep "refused" "$work/replay_s2.txt" || fail "replay did not apply the recorded 
 sim=$!
 "$bin/hexapod-gait" --key "$work/robot.key" >"$work/gait_f.log" 2>&1 &
 gait=$!
+"$bin/hexapod-teleop" --script "$work/sideways.txt" --sender unsigned >"$work/intruder5.log" 2>&1 &
+i5=$!                                       # and only unsigned teleop: the robot must not walk
 sleep 0.5
 "$bin/hexapod-bus-fuzz" --channel HEXAPOD_TELEOP --key "$work/robot.key" --count 3000 --rate 3000 \
     --settle 0.5 --json "$work/fuzz_teleop.json" >/dev/null || fail "fuzzing signed teleop"
@@ -97,11 +102,14 @@ sleep 0.5
     --settle 0.2 --json "$work/fuzz_cmd.json" >/dev/null || fail "fuzzing signed joint commands"
 wait "$sim" || fail "the simulator failed under fuzzed signed commands"
 kill -INT "$gait"; wait "$gait" || fail "the controller failed under fuzzed signed teleop"
+kill "$i5"; wait "$i5" || true
+df=$(json_number "$work/f.json" distance_m)
+awk -v d="$df" 'BEGIN { exit !(d < 0.01) }' || fail "the robot moved $df m on unsigned teleop"
 grep -o '"controller_rejects":{[^}]*}' "$work/fuzz_teleop.json"
 bad_teleop=$(grep -o '"teleop_auth_bad_tag":[0-9]*' "$work/fuzz_teleop.json" | cut -d: -f2)
 [ "${bad_teleop:-0}" -gt 100 ] || fail "the controller did not refuse forged teleop (${bad_teleop:-0})"
 bad_cmds=$(json_number "$work/f.json" auth_bad_tag)
-echo "forged: $bad_teleop teleop refused by the controller, $bad_cmds joint commands by the simulator"
+echo "forged: $bad_teleop teleop refused by the controller, $bad_cmds joint commands by the simulator; moved $df m on unsigned teleop"
 [ "${bad_cmds:-0}" -gt 100 ] || fail "the simulator did not refuse forged joint commands (${bad_cmds:-0})"
 # Signed traffic decodes in export, and the key is nowhere in the logs.
 "$bin/hexapod-log" export "$work/s1/mission.lcmlog" --channel HEXAPOD_TELEOP --format jsonl >"$work/teleop.jsonl"
