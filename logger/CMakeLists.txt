@@ -18,7 +18,7 @@ target_link_libraries(hexapod_log_core PUBLIC hexapod_lcmtypes hexapod_controlle
 add_library(hexapod_log_files STATIC log_reader.cpp log_files.cpp gnuplot.cpp recorder.cpp)
 target_link_libraries(hexapod_log_files PUBLIC hexapod_log_core PkgConfig::LCM)
 
-add_executable(hexapod-log main.cpp recorder_shell.cpp)
+add_executable(hexapod-log main.cpp record_command.cpp replay_command.cpp recorder_shell.cpp)
 target_link_libraries(hexapod-log PRIVATE hexapod_log_files hexapod_bus hexapod_controller_flags)
 install(TARGETS hexapod-log COMPONENT common)
 

@@ -14,7 +14,7 @@ hexapod_data(DESTINATION sim COMPONENT sim FILES config/sim.toml)
 add_library(hexapod_sim_lcm STATIC sim_lcm.cpp)
 target_link_libraries(hexapod_sim_lcm PUBLIC hexapod_sim_core hexapod_lcmtypes)
 
-add_executable(hexapod-sim main.cpp sim_options.cpp)
+add_executable(hexapod-sim main.cpp sim_options.cpp sim_publisher.cpp)
 target_link_libraries(hexapod-sim PRIVATE hexapod_sim_lcm hexapod_bus CLI11::CLI11)
 install(TARGETS hexapod-sim COMPONENT sim)
 

@@ -16,51 +16,15 @@
 #include "bus/command_gate.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
-#include "bus/publisher.h"
 #include "bus/robot_channels.h"
-#include "hexapod/sim_status_t.hpp"
 #include "sim_ode/sim_lcm.h"
 #include "sim_ode/sim_options.h"
+#include "sim_ode/sim_publisher.h"
 #include "sim_ode/simulator.h"
 #include "sim_ode/summary.h"
 
 namespace hexapod::sim {
 namespace {
-
-// Numbers and publishes what the simulator observed each tick, and its command counters
-// once a second of sim time.
-class SimPublisher {
- public:
-  SimPublisher(lcm::LCM& lcm, const bus::RobotChannels& ch)
-      : states_(lcm, ch(channels::kJointState)),
-        imu_(lcm, ch(channels::kImu)),
-        truth_(lcm, ch(channels::kSimTruth)),
-        gps_(lcm, ch(channels::kGps)),
-        status_(lcm, ch(channels::kSimStatus)) {}
-  void Publish(const Observation& o) {
-    states_.Publish(ToJointState(o));
-    imu_.Publish(ToImu(o));
-    truth_.Publish(ToTruth(o));
-    if (o.gps) gps_.Publish(ToGps(o));
-  }
-  void PublishStatus(const Simulator& sim, const RunInfo& run, const bus::CommandGate& gate) {
-    sim_status_t s{};
-    s.utime = SimMicros(sim.time_s());
-    s.tick = sim.tick();
-    s.commands_received = gate.admitted() + gate.reject_total();
-    s.commands_applied = sim.counters().applied;
-    s.lockstep_timeouts = run.lockstep_timeouts;
-    bus::ReportGate(gate, CoreRejects(sim, run), &s);
-    status_.Publish(s);
-  }
-
- private:
-  bus::NumberedPublisher<joint_state_t> states_;
-  bus::NumberedPublisher<imu_t> imu_;
-  bus::NumberedPublisher<sim_truth_t> truth_;
-  bus::NumberedPublisher<gps_t> gps_;
-  bus::NumberedPublisher<sim_status_t> status_;
-};
 
 int Run(const Options& opt) {
   const RobotDescription robot = LoadRobotDescription(opt.config);

@@ -40,7 +40,7 @@ add_library(hexapod_teleop_runners STATIC
   gamepad_runner.cpp keyboard_runner.cpp script_runner.cpp teleop_clock.cpp teleop_publisher.cpp)
 target_link_libraries(hexapod_teleop_runners PUBLIC hexapod_teleop_sdl hexapod_teleop_core hexapod_bus)
 
-add_executable(hexapod-teleop main.cpp)
+add_executable(hexapod-teleop main.cpp teleop_options.cpp)
 target_link_libraries(hexapod-teleop PRIVATE hexapod_teleop_runners hexapod_robot)
 install(TARGETS hexapod-teleop COMPONENT station)
 hexapod_data(DESTINATION teleop COMPONENT station FILES config/xbox360.toml)
