@@ -48,8 +48,8 @@ AuthKey AuthKey::Load(const std::string& path) {
   if ((st.st_mode & 077) != 0) {
     char mode[8];
     std::snprintf(mode, sizeof mode, "%03o", static_cast<unsigned>(st.st_mode & 0777));
-    throw std::runtime_error(path + ": key file mode " + mode +
-                             " lets others read it: chmod 600 " + path);
+    throw std::runtime_error(path + ": key file mode " + mode + " lets others read it: chmod 600 " +
+                             path);
   }
   std::ifstream in(path);
   std::string magic1, magic2, hex;
@@ -81,14 +81,22 @@ std::array<uint8_t, 32> AuthTag(const AuthKey& key, const std::vector<uint8_t>& 
 
 const char* AuthVerdictName(AuthVerdict v) {
   switch (v) {
-    case AuthVerdict::kOk: return "ok";
-    case AuthVerdict::kUnsigned: return "unsigned";
-    case AuthVerdict::kWrongKey: return "wrong_key";
-    case AuthVerdict::kBadTag: return "bad_tag";
-    case AuthVerdict::kStale: return "stale";
-    case AuthVerdict::kReplayed: return "replayed";
-    case AuthVerdict::kOutOfOrder: return "out_of_order";
-    case AuthVerdict::kOldEpoch: return "old_epoch";
+    case AuthVerdict::kOk:
+      return "ok";
+    case AuthVerdict::kUnsigned:
+      return "unsigned";
+    case AuthVerdict::kWrongKey:
+      return "wrong_key";
+    case AuthVerdict::kBadTag:
+      return "bad_tag";
+    case AuthVerdict::kStale:
+      return "stale";
+    case AuthVerdict::kReplayed:
+      return "replayed";
+    case AuthVerdict::kOutOfOrder:
+      return "out_of_order";
+    case AuthVerdict::kOldEpoch:
+      return "old_epoch";
   }
   return "?";
 }

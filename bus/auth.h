@@ -52,7 +52,16 @@ class AuthKey {
 std::array<uint8_t, 32> AuthTag(const AuthKey& key, const std::vector<uint8_t>& bytes,
                                 const std::string& channel);
 
-enum class AuthVerdict { kOk, kUnsigned, kWrongKey, kBadTag, kStale, kReplayed, kOutOfOrder, kOldEpoch };
+enum class AuthVerdict {
+  kOk,
+  kUnsigned,
+  kWrongKey,
+  kBadTag,
+  kStale,
+  kReplayed,
+  kOutOfOrder,
+  kOldEpoch
+};
 /// "unsigned", "wrong_key", "bad_tag", "stale", "replayed", "out_of_order", "old_epoch".
 const char* AuthVerdictName(AuthVerdict verdict);
 

@@ -4,8 +4,7 @@
 
 namespace hexapod::bus {
 
-CommandGate::CommandGate(std::optional<AuthKey> key, int64_t takeover_after_us,
-                         std::string channel)
+CommandGate::CommandGate(std::optional<AuthKey> key, int64_t takeover_after_us, std::string channel)
     : lock_(takeover_after_us), channel_(std::move(channel)) {
   if (key) verifier_.emplace(std::move(*key), kAuthWindowUs);
 }

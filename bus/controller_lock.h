@@ -17,10 +17,10 @@ class ControllerLock {
   static constexpr int64_t kDefaultTakeoverAfterUs = 500'000;
 
   enum class Offer {
-    kHolder,     // from the holder (or the first controller heard): follow it
-    kTookOver,   // a new controller, after the holder fell silent: follow it from now on
-    kOther,      // another controller while the holder is alive: refuse
-    kNoId,       // controller id 0: refuse (not a controller's command)
+    kHolder,    // from the holder (or the first controller heard): follow it
+    kTookOver,  // a new controller, after the holder fell silent: follow it from now on
+    kOther,     // another controller while the holder is alive: refuse
+    kNoId,      // controller id 0: refuse (not a controller's command)
   };
 
   explicit ControllerLock(int64_t takeover_after_us = kDefaultTakeoverAfterUs)

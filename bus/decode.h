@@ -22,10 +22,14 @@ enum class DecodeStatus {
 /// The reason's name as counters and status messages spell it ("malformed", ...).
 inline const char* DecodeStatusName(DecodeStatus s) {
   switch (s) {
-    case DecodeStatus::kOk: return "ok";
-    case DecodeStatus::kMalformed: return "malformed";
-    case DecodeStatus::kTrailingBytes: return "trailing_bytes";
-    case DecodeStatus::kOversize: return "oversize";
+    case DecodeStatus::kOk:
+      return "ok";
+    case DecodeStatus::kMalformed:
+      return "malformed";
+    case DecodeStatus::kTrailingBytes:
+      return "trailing_bytes";
+    case DecodeStatus::kOversize:
+      return "oversize";
   }
   return "malformed";
 }

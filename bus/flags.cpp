@@ -1,9 +1,10 @@
 #include "bus/flags.h"
-#include "bus/robot_channels.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+
+#include "bus/robot_channels.h"
 
 namespace hexapod::bus {
 namespace {
@@ -66,8 +67,9 @@ CLI::Option* AddRobotFlag(CLI::App& app, std::string* robot) {
                   "messages")
       ->check([](const std::string& name) {
         return IsValidRobotName(name) ? std::string()
-                                      : std::string("a robot name is 1 to 32 of a-z, 0-9, '_' "
-                                                    "and '-'");
+                                      : std::string(
+                                            "a robot name is 1 to 32 of a-z, 0-9, '_' "
+                                            "and '-'");
       });
 }
 

@@ -3,10 +3,9 @@
 // The command-line helpers every process shares (CLI11): the flags they all take, and the
 // checks that keep a bad number from being half-accepted.
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace hexapod::bus {
 
@@ -21,9 +20,9 @@ CLI::Option* AddLcmUrlFlag(CLI::App& app, std::string* url);
 /// the senders and receivers of commands) the signing key.
 struct BusFlags {
   std::string lcm_url;
-  std::string robot;     // "" = the default robot (bare channel names; bus/robot_channels.h)
-  std::string key_path;  // "" = no key
-  std::string auth;      // "required" or "off"; "" = required with a key, else off
+  std::string robot;        // "" = the default robot (bare channel names; bus/robot_channels.h)
+  std::string key_path;     // "" = no key
+  std::string auth;         // "required" or "off"; "" = required with a key, else off
   double takeover_s = 0.5;  // receivers of joint commands: silence before another controller
 };
 /// Adds --robot NAME (bus/robot_channels.h), checked.

@@ -12,9 +12,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <string>
-
 #include <lcm/lcm-cpp.hpp>
+#include <string>
 
 #include "bus/decode.h"
 
@@ -51,8 +50,8 @@ class Inbox {
  private:
   static void Dispatch(const lcm::ReceiveBuffer* rbuf, const std::string&, Inbox* self) {
     T msg;
-    const DecodeStatus status =
-        rbuf == nullptr ? DecodeStatus::kMalformed : DecodeMessage(rbuf->data, rbuf->data_size, &msg);
+    const DecodeStatus status = rbuf == nullptr ? DecodeStatus::kMalformed
+                                                : DecodeMessage(rbuf->data, rbuf->data_size, &msg);
     if (status != DecodeStatus::kOk) {
       ++self->rejected_.by_status[static_cast<int>(status)];
       if (self->on_reject_) self->on_reject_(status);

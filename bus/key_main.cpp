@@ -14,8 +14,9 @@
 #include "bus/flags.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"hexapod-key: the shared key that signs and verifies commands (--key FILE on "
-               "hexapod-teleop, -gait, -sim, -servo and hexapod-launch)."};
+  CLI::App app{
+      "hexapod-key: the shared key that signs and verifies commands (--key FILE on "
+      "hexapod-teleop, -gait, -sim, -servo and hexapod-launch)."};
   app.require_subcommand(1);
   std::string out, path;
   bool force = false;
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
     if (*make) {
       const std::string text = hexapod::bus::AuthKey::Generate().ToFileText();
       // Created 0600 from the start: the key is never readable by others, not even briefly.
-      const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (force ? O_TRUNC : O_EXCL), 0600);
+      const int fd =
+          ::open(out.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (force ? O_TRUNC : O_EXCL), 0600);
       if (fd < 0) {
         std::perror(("hexapod-key: " + out).c_str());
         return 1;
@@ -41,8 +43,8 @@ int main(int argc, char** argv) {
         std::cerr << "hexapod-key: cannot write " << out << "\n";
         return 1;
       }
-      std::cout << "wrote " << out << " (key id " << std::hex << hexapod::bus::AuthKey::Load(out).id()
-                << ")\n";
+      std::cout << "wrote " << out << " (key id " << std::hex
+                << hexapod::bus::AuthKey::Load(out).id() << ")\n";
       return 0;
     }
     std::cout << std::hex << hexapod::bus::AuthKey::Load(path).id() << "\n";

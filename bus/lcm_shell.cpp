@@ -18,7 +18,8 @@ lcm::LCM* OpenLcm(const std::string& url) {
   auto* lcm = new lcm::LCM(url);
   if (!lcm->good()) {
     delete lcm;
-    throw std::runtime_error("cannot start LCM on '" + (url.empty() ? std::string("default URL") : url) +
+    throw std::runtime_error("cannot start LCM on '" +
+                             (url.empty() ? std::string("default URL") : url) +
                              "' (is multicast routed? see tools/netns-run)");
   }
   return lcm;
@@ -44,8 +45,8 @@ bool IsValidChannelPattern(const std::string& pattern) {
   lcm::LCM probe("memq://");
   if (!probe.good()) return false;
   lcm_subscription_t* sub = lcm_subscribe(
-      probe.getUnderlyingLCM(), pattern.c_str(),
-      [](const lcm_recv_buf_t*, const char*, void*) {}, nullptr);
+      probe.getUnderlyingLCM(), pattern.c_str(), [](const lcm_recv_buf_t*, const char*, void*) {},
+      nullptr);
   if (sub == nullptr) return false;
   lcm_unsubscribe(probe.getUnderlyingLCM(), sub);
   return true;

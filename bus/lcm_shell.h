@@ -4,10 +4,9 @@
 // include this: it reads clocks and opens sockets.
 
 #include <cstdint>
+#include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <lcm/lcm-cpp.hpp>
 
 #include "bus/decode.h"
 

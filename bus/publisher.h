@@ -5,17 +5,15 @@
 // process's shell publishes a message type that has a `seq`.
 
 #include <cstdint>
-#include <string>
-
 #include <lcm/lcm-cpp.hpp>
+#include <string>
 
 namespace hexapod::bus {
 
 template <class T>
 class NumberedPublisher {
  public:
-  NumberedPublisher(lcm::LCM& lcm, std::string channel)
-      : lcm_(lcm), channel_(std::move(channel)) {}
+  NumberedPublisher(lcm::LCM& lcm, std::string channel) : lcm_(lcm), channel_(std::move(channel)) {}
 
   /// Sets msg.seq to the next number and publishes it.
   void Publish(T msg) {

@@ -284,10 +284,18 @@ ControllerStatus Controller::Status() const {
     s.mode = ReportedMode::kEstop;
   } else {
     switch (core_.mode()) {
-      case Mode::kResting: s.mode = ReportedMode::kResting; break;
-      case Mode::kStandingUp: s.mode = ReportedMode::kStandingUp; break;
-      case Mode::kStanding: s.mode = ReportedMode::kStanding; break;
-      case Mode::kSittingDown: s.mode = ReportedMode::kSittingDown; break;
+      case Mode::kResting:
+        s.mode = ReportedMode::kResting;
+        break;
+      case Mode::kStandingUp:
+        s.mode = ReportedMode::kStandingUp;
+        break;
+      case Mode::kStanding:
+        s.mode = ReportedMode::kStanding;
+        break;
+      case Mode::kSittingDown:
+        s.mode = ReportedMode::kSittingDown;
+        break;
     }
   }
   s.gait_name = core_.gait().name;

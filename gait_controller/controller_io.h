@@ -16,7 +16,14 @@
 namespace hexapod::gait {
 
 /// The mode a teleop sender asks for (values as on the bus; others are rejected).
-enum class ModeRequest : int8_t { kNone = 0, kStand = 1, kSit = 2, kEstop = 3, kRelease = 4, kReset = 5 };
+enum class ModeRequest : int8_t {
+  kNone = 0,
+  kStand = 1,
+  kSit = 2,
+  kEstop = 3,
+  kRelease = 4,
+  kReset = 5
+};
 
 /// A driving command from a teleop sender. Axes: the robot's centre frame.
 struct TeleopInput {
@@ -40,9 +47,9 @@ enum class JointSource : int8_t { kSim = 1, kHardware = 2 };
 /// Measured joints, leg 1..6, each hip, knee, ankle.
 struct JointMeasurement {
   int64_t utime = 0;
-  int64_t seq = 0;          // grows by one per message of this source
-  int8_t source = 0;        // a JointSource, unchecked (the guard checks)
-  int64_t tick = -1;        // simulator: the control period this state ends
+  int64_t seq = 0;                            // grows by one per message of this source
+  int8_t source = 0;                          // a JointSource, unchecked (the guard checks)
+  int64_t tick = -1;                          // simulator: the control period this state ends
   std::array<double, kNumJoints> position{};  // rad
   std::array<double, kNumJoints> velocity{};  // rad/s
   std::array<double, kNumJoints> effort{};    // N*m
@@ -77,7 +84,11 @@ struct JointTargets {
 
 /// The controller's mode as reported (values as on the bus).
 enum class ReportedMode : int8_t {
-  kResting = 0, kStandingUp = 1, kStanding = 2, kSittingDown = 3, kEstop = 4
+  kResting = 0,
+  kStandingUp = 1,
+  kStanding = 2,
+  kSittingDown = 3,
+  kEstop = 4
 };
 
 /// The controller's state after a tick.

@@ -113,7 +113,7 @@ gait_config_t ConfigMessage(const ControllerConfig& c) {
   gait_config_t m{};
   m.control_rate_hz = c.core.control_rate_hz;
   m.ik_mode = c.core.ik_mode == IkMode::kOpenLoop ? gait_config_t::IK_OPEN_LOOP
-                                                   : gait_config_t::IK_CLOSED_LOOP;
+                                                  : gait_config_t::IK_CLOSED_LOOP;
   m.deadman_ticks = c.deadman_ticks;
   m.startup_window_ticks = c.startup_window_ticks;
   m.auto_stand = c.auto_stand;
@@ -142,7 +142,8 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
              std::to_string(c.core.control_rate_hz) + " Hz";
     return false;
   }
-  c.core.ik_mode = m.ik_mode == gait_config_t::IK_OPEN_LOOP ? IkMode::kOpenLoop : IkMode::kClosedLoop;
+  c.core.ik_mode =
+      m.ik_mode == gait_config_t::IK_OPEN_LOOP ? IkMode::kOpenLoop : IkMode::kClosedLoop;
   c.deadman_ticks = m.deadman_ticks;
   c.startup_window_ticks = m.startup_window_ticks;
   c.auto_stand = m.auto_stand;

@@ -93,7 +93,8 @@ bool GaitCore::SetGait(const GaitParams& p) {
   if (!(std::isfinite(p.foot_height_m) && p.foot_height_m > 0)) return false;
   if (p.k_max < 1 || p.k_max > 10000) return false;
   s_.gait.stride_m = p.stride_m;  // a bound on |V|: safe to change at any tick
-  if (p.name != s_.gait.name || p.foot_height_m != s_.gait.foot_height_m || p.k_max != s_.gait.k_max) {
+  if (p.name != s_.gait.name || p.foot_height_m != s_.gait.foot_height_m ||
+      p.k_max != s_.gait.k_max) {
     s_.pending_gait = p;
     s_.gait_pending = true;
   } else {
@@ -112,7 +113,8 @@ void GaitCore::ApplyPendingGait() {
 }
 
 void GaitCore::RefreshTargets() {
-  for (int i = 0; i < kNumLegs; ++i) s_.target[i] = s_.anchor[i] + Eigen::Vector3d(0, 0, s_.height[i]);
+  for (int i = 0; i < kNumLegs; ++i)
+    s_.target[i] = s_.anchor[i] + Eigen::Vector3d(0, 0, s_.height[i]);
 }
 
 void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
@@ -120,7 +122,8 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
   if (to_neutral) {
     for (int a = 0; a < 6; ++a) {
       const double max_step =
-          (a < 3 ? model_.config.max_body_speed_m_s : model_.config.max_body_rate_rad_s) * model_.dt;
+          (a < 3 ? model_.config.max_body_speed_m_s : model_.config.max_body_rate_rad_s) *
+          model_.dt;
       next[a] = s_.offset[a] - std::clamp(s_.offset[a], -max_step, max_step);
     }
   } else {
@@ -193,8 +196,8 @@ void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {
       if (k == km) {
         s_.anchor[i].head<2>() = s_.swing.goal[i].head<2>();
       } else {
-        s_.anchor[i].head<2>() =
-            s_.swing.start[i].head<2>() + s * (s_.swing.goal[i].head<2>() - s_.swing.start[i].head<2>());
+        s_.anchor[i].head<2>() = s_.swing.start[i].head<2>() +
+                                 s * (s_.swing.goal[i].head<2>() - s_.swing.start[i].head<2>());
       }
     }
   }
@@ -209,8 +212,8 @@ void GaitCore::WalkStep(const MotionCommand& c, bool allow_start) {
   Eigen::Vector2d v(Finite(c.walk_m.x()), Finite(c.walk_m.y()));
   const double norm = v.norm();
   if (norm > s_.gait.stride_m) v *= s_.gait.stride_m / norm;
-  const double yaw =
-      std::clamp(Finite(c.yaw_rate), -model_.config.max_yaw_rate_rad_s, model_.config.max_yaw_rate_rad_s);
+  const double yaw = std::clamp(Finite(c.yaw_rate), -model_.config.max_yaw_rate_rad_s,
+                                model_.config.max_yaw_rate_rad_s);
   if (!s_.swing.active) {
     const bool moving = v.norm() > 1e-9 || std::abs(yaw) > 1e-9;
     if (!allow_start || !moving) return;
@@ -287,8 +290,9 @@ void GaitCore::TrackTargets() {
     Eigen::Vector3d foot;
     Eigen::Matrix3d jac;
     leg.FootPositionAndJacobian(s_.q[i], &foot, &jac);
-    const Eigen::Vector3d d =
-        model_.config.ik_mode == IkMode::kClosedLoop ? Eigen::Vector3d(s_.target[i] - foot) : s_.increment[i];
+    const Eigen::Vector3d d = model_.config.ik_mode == IkMode::kClosedLoop
+                                  ? Eigen::Vector3d(s_.target[i] - foot)
+                                  : s_.increment[i];
     const DiffIkResult r = DiffIkStep(leg, s_.q[i], jac, d, model_.config.ik);
     s_.q[i] = r.q;
     s_.saturated[i] = r.saturated;

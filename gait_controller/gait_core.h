@@ -148,7 +148,7 @@ class GaitCore {
   int k() const { return s_.swing.active ? s_.swing.k : -1; }  // sub-step just done, -1 idle
   /// This tick the swing's sub-steps were done and it waited for its feet to touch down.
   bool awaiting_touchdown() const { return s_.awaiting_touchdown; }
-  int64_t touchdown_wait_count() const { return s_.touchdown_wait_count; }  // ticks waited
+  int64_t touchdown_wait_count() const { return s_.touchdown_wait_count; }        // ticks waited
   int64_t touchdown_timeout_count() const { return s_.touchdown_timeout_count; }  // gave up
   const GaitTable& table() const { return *s_.table; }
   const GaitParams& gait() const { return s_.gait; }

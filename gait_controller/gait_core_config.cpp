@@ -1,9 +1,9 @@
 #include "gait_controller/gait_core_config.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "gait_controller/gait_table.h"
-#include <stdexcept>
 
 namespace hexapod::gait {
 

@@ -61,8 +61,9 @@ struct GaitCoreConfig {
   /// Touch-down confirmation: a swing ends only when every one of its feet, measured (FK of
   /// the measured joint angles), is within `touchdown_tolerance_m` of the plane through the
   /// measured stance feet (MeasuredClearance), or after `touchdown_timeout_ticks` ticks of
-  /// waiting (0: never wait, the paper's fixed timing). Until then the swing's feet count as lifted and the next swing does not
-  /// start; body manipulation goes on. Without a fresh measurement it does not wait.
+  /// waiting (0: never wait, the paper's fixed timing). Until then the swing's feet count as lifted
+  /// and the next swing does not start; body manipulation goes on. Without a fresh measurement it
+  /// does not wait.
   int touchdown_timeout_ticks = 10;  // FromDescription: kDefaultTouchdownTimeoutS at the rate
   double touchdown_tolerance_m = kDefaultTouchdownToleranceM;
   /// Stance re-centring. Table II moves every foot relative to where it is, so a changing walk
@@ -72,8 +73,9 @@ struct GaitCoreConfig {
   /// centred gait for the current command (its home position moved by half this swing's
   /// planar step), by at most `recentre_step_fraction` * stride / k_max per sub-step on top
   /// of Table II's move (2: a swing may correct by up to two strides, so that even a stick
-  /// reversed every swing cannot outrun it). For a steady command the centred gait *is* Table II's (the correction
-  /// is zero once the stance is centred); a zero command finishes a swing vertically as before.
+  /// reversed every swing cannot outrun it). For a steady command the centred gait *is* Table II's
+  /// (the correction is zero once the stance is centred); a zero command finishes a swing
+  /// vertically as before.
   bool recentre = true;
   double recentre_step_fraction = 2.0;
 

@@ -67,9 +67,10 @@ int main(int argc, char** argv) {
     const RobotDescription robot = gait::WithRate(LoadRobotDescription(config), flags);
     gait::ControllerConfig cfg = gait::ControllerConfig::FromDescription(robot);
     gait::ApplyControllerFlags(app, flags, /*only_given=*/false, &cfg);
-    cfg.controller_id = controller_id_hex.empty()
-                            ? bus::RandomId()
-                            : static_cast<int64_t>(std::strtoull(controller_id_hex.c_str(), nullptr, 16));
+    cfg.controller_id =
+        controller_id_hex.empty()
+            ? bus::RandomId()
+            : static_cast<int64_t>(std::strtoull(controller_id_hex.c_str(), nullptr, 16));
     controller = std::make_unique<gait::ControllerLcm>(robot, cfg);
     auth = bus::ResolveAuth(bus_flags);
     lcm.reset(bus::OpenLcm(bus_flags.lcm_url));

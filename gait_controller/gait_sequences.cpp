@@ -96,10 +96,12 @@ bool GaitCore::SequenceStep(const MotionCommand& c) {
         s_.joint_ramp = true;
         at_rest = true;
         for (int i = 0; i < kNumLegs; ++i) {
-          const JointVector step =
-              (model_.rest_q[i] - s_.q[i]).cwiseMax(-model_.config.ramp_step_rad).cwiseMin(model_.config.ramp_step_rad);
+          const JointVector step = (model_.rest_q[i] - s_.q[i])
+                                       .cwiseMax(-model_.config.ramp_step_rad)
+                                       .cwiseMin(model_.config.ramp_step_rad);
           s_.q[i] += step;
-          if ((s_.q[i] - model_.rest_q[i]).cwiseAbs().maxCoeff() < 1e-12) s_.q[i] = model_.rest_q[i];
+          if ((s_.q[i] - model_.rest_q[i]).cwiseAbs().maxCoeff() < 1e-12)
+            s_.q[i] = model_.rest_q[i];
           at_rest = at_rest && s_.q[i] == model_.rest_q[i];
           s_.anchor[i] = model_.kin.leg(i).FootPosition(s_.q[i]);
           s_.height[i] = 0;
@@ -111,7 +113,8 @@ bool GaitCore::SequenceStep(const MotionCommand& c) {
         s_.activity = a.z_goal < s_.anchor[0].z() ? "raising the body" : "lowering the body";
         if (s_.action_tick == 0) s_.action_start = s_.anchor;
         ++s_.action_tick;
-        const double s = Smoothstep(static_cast<double>(s_.action_tick) / model_.config.stand_rise_ticks);
+        const double s =
+            Smoothstep(static_cast<double>(s_.action_tick) / model_.config.stand_rise_ticks);
         for (int i = 0; i < kNumLegs; ++i)
           s_.anchor[i].z() = s_.action_start[i].z() + (a.z_goal - s_.action_start[i].z()) * s;
         done = s_.action_tick >= model_.config.stand_rise_ticks;
@@ -121,7 +124,7 @@ bool GaitCore::SequenceStep(const MotionCommand& c) {
       }
       case ActionKind::kReplace: {
         s_.activity = a.to_home ? "placing the feet at the home stance"
-                              : "placing the feet at the rest stance";
+                                : "placing the feet at the rest stance";
         if (s_.action_tick == 0) StartReplace(a.legs, a.to_home);
         ++s_.action_tick;
         SwingSubStep(Eigen::Vector2d::Zero(), 0);

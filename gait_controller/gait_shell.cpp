@@ -9,9 +9,12 @@
 
 namespace hexapod::gait {
 
-GaitShell::GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t config,
-                     bool lockstep, const bus::RobotChannels& channels, const bus::BusAuth& auth)
-    : lcm_(lcm), controller_(controller), config_(std::move(config)), lockstep_(lockstep),
+GaitShell::GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t config, bool lockstep,
+                     const bus::RobotChannels& channels, const bus::BusAuth& auth)
+    : lcm_(lcm),
+      controller_(controller),
+      config_(std::move(config)),
+      lockstep_(lockstep),
       ch_(channels) {
   config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
   if (auth.key) {

@@ -7,10 +7,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <optional>
 #include <string>
-
-#include <lcm/lcm-cpp.hpp>
 
 #include "bus/auth.h"
 #include "bus/bus_auth.h"

@@ -65,10 +65,9 @@ std::optional<std::string> ImuProblem(const ImuMeasurement& m) {
   if (!AllFinite(m.accel_m_s2) || !AllFinite(m.gyro_rad_s) || !AllFinite(m.orientation) ||
       !AllFinite(m.magnetic) || !std::isfinite(m.compass_heading_rad))
     return "imu_non_finite";
-  const double qn = std::sqrt(m.orientation[0] * m.orientation[0] +
-                              m.orientation[1] * m.orientation[1] +
-                              m.orientation[2] * m.orientation[2] +
-                              m.orientation[3] * m.orientation[3]);
+  const double qn =
+      std::sqrt(m.orientation[0] * m.orientation[0] + m.orientation[1] * m.orientation[1] +
+                m.orientation[2] * m.orientation[2] + m.orientation[3] * m.orientation[3]);
   if (std::abs(qn - 1.0) > 0.1) return "imu_out_of_range";
   return std::nullopt;
 }

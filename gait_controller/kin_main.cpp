@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
       "the description as URDF (links, joints, limits, masses, inertias, collision and visual "
       "shapes) for RViz, Gazebo, MuJoCo; joint values are Theta1..3 of Table I");
   for (auto* sub : {fk, jac, ik}) {
-    sub->add_option("LEG", leg, "leg number 1..6")->required()->check(hexapod::bus::FiniteRange(1, 6));
+    sub->add_option("LEG", leg, "leg number 1..6")
+        ->required()
+        ->check(hexapod::bus::FiniteRange(1, 6));
     sub->add_option("VALUES", values, sub == ik ? "X Y Z (m)" : "T1 T2 T3 (rad)")
         ->required()
         ->expected(3);

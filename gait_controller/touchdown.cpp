@@ -1,10 +1,9 @@
 #include "gait_controller/touchdown.h"
 
-#include <cmath>
-#include <limits>
-
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <cmath>
+#include <limits>
 
 #include "gait_controller/gait_core.h"
 

@@ -19,7 +19,6 @@ double Now() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-
 std::string ResolveProgram(const std::string& program) {
   if (program.find('/') != std::string::npos) return program;
   std::error_code ec;
@@ -153,7 +152,8 @@ void StopOne(std::vector<Running>& procs, size_t i, const EmitLine& emit) {
       Say(procs[j].spec.name + " " + Describe(status));
     }
     if (r.pid > 0 && Now() > deadline) {
-      Say(r.spec.name + " did not stop within " + std::to_string(r.spec.stop_timeout_s) + " s: SIGKILL");
+      Say(r.spec.name + " did not stop within " + std::to_string(r.spec.stop_timeout_s) +
+          " s: SIGKILL");
       kill(-r.pid, SIGKILL);
       int status = 0;
       waitpid(r.pid, &status, 0);

@@ -4,13 +4,12 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <iostream>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "bus/flags.h"
 #include "launch/profile.h"
@@ -38,7 +37,8 @@ int main(int argc, char** argv) {
   std::string profile_arg, profiles_dir = hexapod::DataFile("profiles");
   std::vector<std::string> var_args;
   bool dry_run = false;
-  app.add_option("profile", profile_arg, "Profile name (sim, robot, station, twin) or path to a .toml file")
+  app.add_option("profile", profile_arg,
+                 "Profile name (sim, robot, station, twin) or path to a .toml file")
       ->required();
   LaunchBus bus;
   hexapod::bus::AddLcmUrlFlag(app, &bus.lcm_url);
@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
   app.add_option("--auth", bus.auth, "handed on with --key: required or off")
       ->check(CLI::IsMember({"required", "off"}));
   app.add_option("--var", var_args, "KEY=VALUE for {KEY} placeholders in the profile (repeatable)");
-  app.add_option("--profiles-dir", profiles_dir, "Where profile names are looked up")->capture_default_str();
+  app.add_option("--profiles-dir", profiles_dir, "Where profile names are looked up")
+      ->capture_default_str();
   app.add_flag("--dry-run", dry_run, "Print the commands and exit");
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
@@ -86,5 +87,6 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   signal(SIGPIPE, SIG_IGN);
-  return Supervise(profile, bus, [] { return g_signal.load(); }, Emit);
+  return Supervise(
+      profile, bus, [] { return g_signal.load(); }, Emit);
 }

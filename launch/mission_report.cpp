@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace hexapod::launch {
 namespace {
@@ -33,7 +32,8 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
     have_truth_ = true;
   } else {
     const double dt = (t.utime - last_.utime) * 1e-6;
-    const double step = std::hypot(t.position[0] - last_.position[0], t.position[1] - last_.position[1]);
+    const double step =
+        std::hypot(t.position[0] - last_.position[0], t.position[1] - last_.position[1]);
     report_.path_length_m += step;
     if (have_status_ && status_.walking) {
       report_.walking_time_s += dt;
@@ -42,11 +42,15 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
   }
   last_ = t;
   report_.duration_s = (t.utime - first_.utime) * 1e-6;
-  report_.distance_m = std::hypot(t.position[0] - first_.position[0], t.position[1] - first_.position[1]);
+  report_.distance_m =
+      std::hypot(t.position[0] - first_.position[0], t.position[1] - first_.position[1]);
   report_.max_tilt_rad = std::max(report_.max_tilt_rad, Tilt(t.orientation));
-  report_.heading_change_rad = std::remainder(Yaw(t.orientation) - Yaw(first_.orientation), 2 * M_PI);
-  report_.walking_speed_m_s = report_.walking_time_s > 0 ? walking_path_m_ / report_.walking_time_s : 0;
-  if (have_status_ && status_.mode == gait_status_t::MODE_STANDING && !status_.walking && BodyOffset(status_)) {
+  report_.heading_change_rad =
+      std::remainder(Yaw(t.orientation) - Yaw(first_.orientation), 2 * M_PI);
+  report_.walking_speed_m_s =
+      report_.walking_time_s > 0 ? walking_path_m_ / report_.walking_time_s : 0;
+  if (have_status_ && status_.mode == gait_status_t::MODE_STANDING && !status_.walking &&
+      BodyOffset(status_)) {
     int down = 0;
     for (bool c : t.foot_contact) down += c;
     ++report_.pose_samples;
@@ -81,15 +85,16 @@ std::string FormatReport(const MissionReport& r) {
   int64_t rejected = 0;
   for (auto& [k, v] : r.rejects) rejected += v;
   os << "mission: " << r.duration_s << " s of sim time\n"
-     << "  distance (start to end)   " << r.distance_m << " m   (path " << r.path_length_m << " m)\n"
-     << "  walking                   " << r.walking_time_s << " s at " << r.walking_speed_m_s << " m/s, "
-     << r.walking_swings << " swings, " << r.touchdown_wait_ticks << " ticks waiting for touch-down ("
-     << r.touchdown_timeouts << " timed out)\n"
+     << "  distance (start to end)   " << r.distance_m << " m   (path " << r.path_length_m
+     << " m)\n"
+     << "  walking                   " << r.walking_time_s << " s at " << r.walking_speed_m_s
+     << " m/s, " << r.walking_swings << " swings, " << r.touchdown_wait_ticks
+     << " ticks waiting for touch-down (" << r.touchdown_timeouts << " timed out)\n"
      << "  heading change            " << r.heading_change_rad << " rad\n"
      << "  max tilt                  " << r.max_tilt_rad << " rad\n";
   if (r.pose_samples > 0) {
-    os << "  body poses: all six feet in contact in " << r.pose_samples_all_feet_down << " of " << r.pose_samples
-       << " samples (fewest feet down: " << r.min_feet_down_in_poses << ")\n";
+    os << "  body poses: all six feet in contact in " << r.pose_samples_all_feet_down << " of "
+       << r.pose_samples << " samples (fewest feet down: " << r.min_feet_down_in_poses << ")\n";
   } else {
     os << "  body poses: none seen\n";
   }

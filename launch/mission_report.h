@@ -15,18 +15,18 @@
 namespace hexapod::launch {
 
 struct MissionReport {
-  double duration_s = 0;           // first to last sim truth, sim time
-  double distance_m = 0;           // straight line, start to end, horizontal
-  double path_length_m = 0;        // along the path, horizontal
-  double walking_time_s = 0;       // sim time with a swing under way
-  double walking_speed_m_s = 0;    // path covered while walking / walking time
-  double max_tilt_rad = 0;         // largest angle between body z and world z
-  double heading_change_rad = 0;   // yaw at the end minus yaw at the start
-  int64_t pose_samples = 0;        // truth samples while standing still with a body offset
+  double duration_s = 0;          // first to last sim truth, sim time
+  double distance_m = 0;          // straight line, start to end, horizontal
+  double path_length_m = 0;       // along the path, horizontal
+  double walking_time_s = 0;      // sim time with a swing under way
+  double walking_speed_m_s = 0;   // path covered while walking / walking time
+  double max_tilt_rad = 0;        // largest angle between body z and world z
+  double heading_change_rad = 0;  // yaw at the end minus yaw at the start
+  int64_t pose_samples = 0;       // truth samples while standing still with a body offset
   int64_t pose_samples_all_feet_down = 0;
   int min_feet_down_in_poses = 6;
   int64_t joint_cmds = 0;
-  int64_t tick_gaps = 0;           // missing controller ticks in the logged commands
+  int64_t tick_gaps = 0;                   // missing controller ticks in the logged commands
   std::map<std::string, int64_t> rejects;  // from the last gait status
   int64_t deadman_ticks = 0;
   int64_t estop_ticks = 0;

@@ -1,20 +1,20 @@
 // hexapod-mission-report LOG: the main job's summary of a recorded mission.
 
+#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <memory>
 
-#include "bus/flags.h"
 #include "bus/channels.h"
 #include "bus/decode.h"
-#include "logger/log_reader.h"
+#include "bus/flags.h"
 #include "launch/mission_report.h"
+#include "logger/log_reader.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"hexapod-mission-report: distance, speed, tilt, feet in contact during body poses and "
-               "rejected messages of a recorded simulator run."};
+  CLI::App app{
+      "hexapod-mission-report: distance, speed, tilt, feet in contact during body poses and "
+      "rejected messages of a recorded simulator run."};
   std::string log_path, json_path;
   app.add_option("LOG", log_path, "LCM log of the run")->required()->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "Also write the figures to this file as JSON");

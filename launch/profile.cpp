@@ -1,12 +1,12 @@
 #include "launch/profile.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 namespace hexapod::launch {
 namespace {
@@ -19,7 +19,8 @@ namespace {
 
 // Replaces every {name} in `word` by its value; adds each name to *used.
 std::string Substitute(std::string_view source, const std::string& key, const std::string& word,
-                       const std::map<std::string, std::string>& vars, std::set<std::string>* used) {
+                       const std::map<std::string, std::string>& vars,
+                       std::set<std::string>* used) {
   std::string out;
   size_t i = 0;
   while (i < word.size()) {
@@ -34,15 +35,16 @@ std::string Substitute(std::string_view source, const std::string& key, const st
     std::string var = word.substr(open + 1, close - open - 1);
     used->insert(var);
     auto it = vars.find(var);
-    if (it == vars.end()) Fail(source, key, "undefined variable {" + var + "} (give --var " + var + "=...)");
+    if (it == vars.end())
+      Fail(source, key, "undefined variable {" + var + "} (give --var " + var + "=...)");
     out += it->second;
     i = close + 1;
   }
   return out;
 }
 
-double NumberOr(const toml::table& t, std::string_view source, const std::string& key, const char* field,
-                double fallback) {
+double NumberOr(const toml::table& t, std::string_view source, const std::string& key,
+                const char* field, double fallback) {
   const toml::node* n = t.get(field);
   if (!n) return fallback;
   auto v = n->value<double>();
@@ -50,8 +52,8 @@ double NumberOr(const toml::table& t, std::string_view source, const std::string
   return *v;
 }
 
-bool BoolOr(const toml::table& t, std::string_view source, const std::string& key, const char* field,
-            bool fallback) {
+bool BoolOr(const toml::table& t, std::string_view source, const std::string& key,
+            const char* field, bool fallback) {
   const toml::node* n = t.get(field);
   if (!n) return fallback;
   auto v = n->value<bool>();
@@ -89,7 +91,8 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
   for (const auto& [k, v] : overrides) vars[k] = v;
 
   const toml::array* procs = root["process"].as_array();
-  if (!procs || procs->empty()) Fail(source, "process", "missing: a profile needs at least one [[process]]");
+  if (!procs || procs->empty())
+    Fail(source, "process", "missing: a profile needs at least one [[process]]");
   for (size_t i = 0; i < procs->size(); ++i) {
     const toml::table* t = procs->get(i)->as_table();
     const std::string key = "process[" + std::to_string(i) + "]";
@@ -104,14 +107,20 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     if (!cmd || cmd->empty()) Fail(source, key + ".command", "missing: an array of strings");
     for (size_t j = 0; j < cmd->size(); ++j) {
       auto word = cmd->get(j)->value<std::string>();
-      if (!word) Fail(source, key + ".command", "element " + std::to_string(j) + " must be a string");
+      if (!word)
+        Fail(source, key + ".command", "element " + std::to_string(j) + " must be a string");
       s.command.push_back(Substitute(source, key + ".command", *word, vars, &known));
     }
     std::string restart = (*t)["restart"].value_or(std::string("on-failure"));
-    if (restart == "no") s.restart = RestartPolicy::kNo;
-    else if (restart == "on-failure") s.restart = RestartPolicy::kOnFailure;
-    else if (restart == "always") s.restart = RestartPolicy::kAlways;
-    else Fail(source, key + ".restart", "must be \"no\", \"on-failure\" or \"always\", got \"" + restart + "\"");
+    if (restart == "no")
+      s.restart = RestartPolicy::kNo;
+    else if (restart == "on-failure")
+      s.restart = RestartPolicy::kOnFailure;
+    else if (restart == "always")
+      s.restart = RestartPolicy::kAlways;
+    else
+      Fail(source, key + ".restart",
+           "must be \"no\", \"on-failure\" or \"always\", got \"" + restart + "\"");
     s.backoff_initial_s = NumberOr(*t, source, key, "backoff_initial", s.backoff_initial_s);
     s.backoff_max_s = NumberOr(*t, source, key, "backoff_max", s.backoff_max_s);
     s.stop_timeout_s = NumberOr(*t, source, key, "stop_timeout", s.stop_timeout_s);
@@ -127,8 +136,9 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     if (known.count(k)) continue;
     std::string names;
     for (const std::string& n : known) names += (names.empty() ? "" : ", ") + n;
-    Fail(source, "--var " + k, "the profile has no variable {" + k + "} (it has: " +
-                                   (names.empty() ? "none" : names) + ")");
+    Fail(source, "--var " + k,
+         "the profile has no variable {" + k + "} (it has: " + (names.empty() ? "none" : names) +
+             ")");
   }
   return p;
 }

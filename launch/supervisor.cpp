@@ -6,8 +6,8 @@
 
 namespace hexapod::launch {
 
-int Supervise(const Profile& profile, const LaunchBus& bus,
-              const std::function<int()>& stop_signal, const EmitLine& emit) {
+int Supervise(const Profile& profile, const LaunchBus& bus, const std::function<int()>& stop_signal,
+              const EmitLine& emit) {
   auto Say = [&](const std::string& line) { emit("launch", line); };
   std::vector<Running> procs;
   for (const ProcessSpec& spec : profile.processes) {

@@ -16,7 +16,7 @@ namespace hexapod::launch {
 /// Runs `profile` until `stop_signal()` returns a signal number (non-zero) or the launch ends
 /// by itself; returns the launch's exit code (1 when an exit_stops_all process failed).
 /// `bus`'s settings are appended to the processes that take them (BusArgsFor).
-int Supervise(const Profile& profile, const LaunchBus& bus,
-              const std::function<int()>& stop_signal, const EmitLine& emit);
+int Supervise(const Profile& profile, const LaunchBus& bus, const std::function<int()>& stop_signal,
+              const EmitLine& emit);
 
 }  // namespace hexapod::launch

@@ -14,9 +14,9 @@
 namespace hexapod::launch {
 
 struct TwinStats {
-  int64_t pairs = 0;                       // state pairs compared
-  double rms_rad = 0;                      // over all joints and pairs
-  double max_abs_rad = 0;                  // largest single-joint difference
+  int64_t pairs = 0;       // state pairs compared
+  double rms_rad = 0;      // over all joints and pairs
+  double max_abs_rad = 0;  // largest single-joint difference
   std::array<double, kNumJoints> max_abs_per_joint_rad{};
   std::array<double, kNumJoints> rms_per_joint_rad{};
 };

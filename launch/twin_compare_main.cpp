@@ -1,22 +1,22 @@
 // hexapod-twin-compare: prints how far the simulated and hardware joint states diverge.
 
+#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 #include <memory>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/flags.h"
 #include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "bus/robot_channels.h"
 #include "launch/twin_compare.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"hexapod-twin-compare: pairs HEXAPOD_JOINT_STATE from the simulator and the servo "
-               "driver by the command tick they executed and reports their divergence (radians)."};
+  CLI::App app{
+      "hexapod-twin-compare: pairs HEXAPOD_JOINT_STATE from the simulator and the servo "
+      "driver by the command tick they executed and reports their divergence (radians)."};
   std::string json_path;
   hexapod::bus::BusFlags bus_flags;
   double duration_s = 0, report_period_s = 5;

@@ -232,7 +232,8 @@ std::optional<std::string> ChannelExporter::Row(const Event& ev) const {
 std::vector<std::string> ChannelExporter::Skipped() const {
   std::vector<std::string> lines;
   if (stats_.malformed > 0) {
-    lines.push_back(channel_ + ": " + std::to_string(stats_.malformed) + " malformed events skipped");
+    lines.push_back(channel_ + ": " + std::to_string(stats_.malformed) +
+                    " malformed events skipped");
   }
   if (stats_.unknown > 0) {
     lines.push_back(channel_ + ": " + std::to_string(stats_.unknown) +

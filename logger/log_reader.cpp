@@ -24,7 +24,6 @@ uint64_t BigEndian(const uint8_t* p, int bytes) {
 
 }  // namespace
 
-
 LogReader::LogReader(const std::string& path, int64_t start_offset)
     : path_(path), pos_(start_offset), resume_(start_offset) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

@@ -25,9 +25,14 @@ std::optional<Divergence> Check(const joint_cmd_t& logged, const std::vector<uin
                                 double tolerance_rad) {
   const std::string tick = "tick " + std::to_string(logged.tick);
   if (!started) {
-    return Divergence{logged.tick, "", -1, "published", "not started",
-                      tick + ": the recomputed controller has not started yet (start-up window "
-                             "or joint states differ)"};
+    return Divergence{logged.tick,
+                      "",
+                      -1,
+                      "published",
+                      "not started",
+                      tick +
+                          ": the recomputed controller has not started yet (start-up window "
+                          "or joint states differ)"};
   }
   if (recomputed_bytes == logged_bytes) return std::nullopt;
   std::optional<Divergence> d = Compare(logged, recomputed, tolerance_rad);

@@ -44,7 +44,7 @@
 namespace hexapod::logger {
 
 struct ReplayOptions {
-  double tolerance_rad = 0;  // 0: byte for byte; > 0: positions within this, the rest exact
+  double tolerance_rad = 0;      // 0: byte for byte; > 0: positions within this, the rest exact
   bool keep_recomputed = false;  // fill ReplayResult::recomputed (for --write)
   // A log recorded with signed teleop: with the key its tags are checked too; without it
   // everything but the tags (key id, order, replays, age), as bus::Verifier::WithoutTags.

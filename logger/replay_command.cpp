@@ -23,18 +23,17 @@ ReplayCommand::ReplayCommand(CLI::App& parent) {
       "when the log has one (else hexapod-gait's defaults, from --config); the flags below "
       "override them.");
   app_->add_option("LOG", log_, "LCM log file")->required()->check(CLI::ExistingFile);
-  app_
-      ->add_option("--tolerance", options_.tolerance_rad,
+  app_->add_option("--tolerance", options_.tolerance_rad,
                    "Accept joint positions within this many radians (0: byte for byte)")
       ->check(hexapod::bus::FiniteRange(0.0, 3.15));
   hexapod::bus::AddRobotFlag(*app_, &robot_);
   app_->add_option("--key", key_path_,
-                     "The key of a log recorded with signed commands: checks the teleop tags "
-                     "too (without it, all but the tags)")
+                   "The key of a log recorded with signed commands: checks the teleop tags "
+                   "too (without it, all but the tags)")
       ->check(CLI::ExistingFile);
   app_->add_option("--write", write_path_,
-                     "Write the log with the recomputed joint commands and gait status here "
-                     "(to update a golden log on purpose)");
+                   "Write the log with the recomputed joint commands and gait status here "
+                   "(to update a golden log on purpose)");
   gait::AddControllerFlags(*app_, &controller_flags_);
 }
 
@@ -52,7 +51,8 @@ int ReplayCommand::Run(const std::string& config) {
     std::printf("settings: from the log's %s\n", hexapod::channels::kGaitConfig);
   else
     std::printf("settings: hexapod-gait's defaults (none in the log)\n");
-  if (!recorded.warning.empty()) std::fprintf(stderr, "hexapod-log: %s\n", recorded.warning.c_str());
+  if (!recorded.warning.empty())
+    std::fprintf(stderr, "hexapod-log: %s\n", recorded.warning.c_str());
   if (recorded.message && recorded.message->description_hash != 0 &&
       recorded.message->description_hash != hexapod::FileHash(description)) {
     std::fprintf(stderr,
@@ -62,8 +62,8 @@ int ReplayCommand::Run(const std::string& config) {
   if (logged) {
     for (const CLI::Option* opt : app_->get_options()) {
       if (opt->count() > 0 && opt->get_name() != "--write" && opt->get_name() != "--tolerance" &&
-          opt->get_name() != "--key" && opt->get_name() != "--robot" &&
-          opt->get_name() != "LOG" && opt->get_name() != "--config")
+          opt->get_name() != "--key" && opt->get_name() != "--robot" && opt->get_name() != "LOG" &&
+          opt->get_name() != "--config")
         std::printf("settings: %s given: overrides the log's\n", opt->get_name().c_str());
     }
   }
@@ -75,9 +75,10 @@ int ReplayCommand::Run(const std::string& config) {
   std::printf("%s", FormatReplay(result).c_str());
   const double run_s = static_cast<double>(result.compared) * result.period_s;
   if (result.compared > 0 && cpu_s > 0) {
-    std::printf("replayed %.2f s of control in %.3f s (reading the log included): %.0fx real "
-                "time\n",
-                run_s, cpu_s, run_s / cpu_s);
+    std::printf(
+        "replayed %.2f s of control in %.3f s (reading the log included): %.0fx real "
+        "time\n",
+        run_s, cpu_s, run_s / cpu_s);
   }
   if (!write_path_.empty()) std::printf("wrote %s\n", write_path_.c_str());
   if (result.ok()) return 0;

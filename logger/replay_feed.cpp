@@ -6,8 +6,7 @@
 namespace hexapod::logger {
 
 ReplayFeeder::ReplayFeeder(const std::vector<LoggedEvent>& events, const ReplayInput& input,
-                           gait::ControllerLcm* controller,
-                           std::optional<bus::Verifier> verifier)
+                           gait::ControllerLcm* controller, std::optional<bus::Verifier> verifier)
     : events_(events),
       in_(input),
       controller_(controller),

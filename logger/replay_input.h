@@ -43,9 +43,9 @@ struct ReplayInput {
   std::vector<Indexed<joint_state_t>> states;
   std::vector<Indexed<joint_cmd_t>> cmds;
   std::vector<Indexed<StatusStamp>> statuses;  // the decodable ones
-  std::optional<gait_config_t> gait_config;  // the first decodable HEXAPOD_GAIT_CONFIG
-  std::vector<size_t> undecodable_cmds;      // events on HEXAPOD_JOINT_CMD that do not decode
-  int64_t other_controller_cmds = 0;         // commands of another controller than the first
+  std::optional<gait_config_t> gait_config;    // the first decodable HEXAPOD_GAIT_CONFIG
+  std::vector<size_t> undecodable_cmds;        // events on HEXAPOD_JOINT_CMD that do not decode
+  int64_t other_controller_cmds = 0;           // commands of another controller than the first
 };
 
 /// Decodes the events replay uses. Undecodable teleop, state and status events are left out

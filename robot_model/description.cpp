@@ -22,7 +22,7 @@ double RobotDescription::MaxJointStepRad() const {
 }
 
 RobotDescription::CommandedJoint RobotDescription::CheckCommandedJoint(int joint,
-                                                                      double rad) const {
+                                                                       double rad) const {
   constexpr double kRoundingRad = 1e-9;
   if (!std::isfinite(rad)) return CommandedJoint::kNonFinite;
   if (rad < joint_min_rad[joint % kJointsPerLeg] - kRoundingRad) return CommandedJoint::kBelowLimit;
@@ -32,10 +32,14 @@ RobotDescription::CommandedJoint RobotDescription::CheckCommandedJoint(int joint
 
 const char* CommandedJointProblem(RobotDescription::CommandedJoint check) {
   switch (check) {
-    case RobotDescription::CommandedJoint::kOk: return "";
-    case RobotDescription::CommandedJoint::kNonFinite: return "is not finite";
-    case RobotDescription::CommandedJoint::kBelowLimit: return "is below its limit";
-    case RobotDescription::CommandedJoint::kAboveLimit: return "is above its limit";
+    case RobotDescription::CommandedJoint::kOk:
+      return "";
+    case RobotDescription::CommandedJoint::kNonFinite:
+      return "is not finite";
+    case RobotDescription::CommandedJoint::kBelowLimit:
+      return "is below its limit";
+    case RobotDescription::CommandedJoint::kAboveLimit:
+      return "is above its limit";
   }
   return "";
 }
@@ -79,7 +83,8 @@ RobotDescription ParseRobotDescription(std::string_view toml_text, std::string_v
                  ") must be below joints.max (" + FormatConfigNumber(d.joint_max_rad[j]) + ")");
     if (d.joint_min_rad[j] < -std::numbers::pi || d.joint_max_rad[j] > std::numbers::pi)
       r.Fail("joints.min", "limits must lie within [-pi, pi]");
-    for (auto [key, pose] : {std::pair{"joints.home", &d.home_rad}, std::pair{"joints.rest", &d.rest_rad}}) {
+    for (auto [key, pose] :
+         {std::pair{"joints.home", &d.home_rad}, std::pair{"joints.rest", &d.rest_rad}}) {
       double v = (*pose)[j];
       if (v < d.joint_min_rad[j] || v > d.joint_max_rad[j])
         r.Fail(key, "element " + std::to_string(j) + " = " + FormatConfigNumber(v) +

@@ -161,6 +161,7 @@ bool LegKinematics::WithinLimits(const JointVector& q) const {
   return true;
 }
 
-RobotKinematics::RobotKinematics(const RobotDescription& robot) : robot_(robot), legs_(MakeLegs(robot)) {}
+RobotKinematics::RobotKinematics(const RobotDescription& robot)
+    : robot_(robot), legs_(MakeLegs(robot)) {}
 
 }  // namespace hexapod

@@ -37,10 +37,9 @@
 //   h     = L4 sin Theta2 - L5 c23 - L6 s23              (height below/above the hip frame)
 //   foot  = RotZ(Theta_L) [L1, 0, -L2] + rho r + h z
 
-#include <array>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 #include "robot_model/description.h"
 
@@ -79,7 +78,8 @@ class LegKinematics {
   /// d FootPosition / d q, analytic 3x3.
   Eigen::Matrix3d Jacobian(const JointVector& q) const;
   /// Both at once (shares the trigonometry).
-  void FootPositionAndJacobian(const JointVector& q, Eigen::Vector3d* foot, Eigen::Matrix3d* jacobian) const;
+  void FootPositionAndJacobian(const JointVector& q, Eigen::Vector3d* foot,
+                               Eigen::Matrix3d* jacobian) const;
 
   struct IkResult {
     JointVector q = JointVector::Zero();

@@ -5,8 +5,8 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
-  build-essential cmake ninja-build pkg-config git
+  # toolchain (clang-format: format_test checks the tree against .clang-format)
+  build-essential cmake ninja-build pkg-config git clang-format
   # message bus: headers, lcm-gen/lcm-logger, and lcm.jar for lcm-spy
   liblcm-dev liblcm-bin liblcm-java default-jdk-headless libjchart2d-java
   # maths, physics, input

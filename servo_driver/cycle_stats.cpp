@@ -15,9 +15,10 @@ std::string CycleStats::Line(const DriverStatus& s) const {
   std::vector<int64_t> cost = cost_us_;
   std::sort(cost.begin(), cost.end());
   auto pct = [&](double p) {
-    return cost.empty() ? 0.0
-                        : static_cast<double>(
-                              cost[std::min(cost.size() - 1, static_cast<size_t>(p * cost.size()))]);
+    return cost.empty()
+               ? 0.0
+               : static_cast<double>(
+                     cost[std::min(cost.size() - 1, static_cast<size_t>(p * cost.size()))]);
   };
   double mean = 0;
   for (int64_t c : cost) mean += c;

@@ -101,7 +101,7 @@ struct DriverStatus {
   int64_t commands_rejected = 0;  // non-finite or beyond the description's limits, summed
   int64_t rejected_non_finite = 0;
   int64_t rejected_outside_limits = 0;
-  int64_t commands_clamped = 0;   // accepted, some joint clamped to its limits
+  int64_t commands_clamped = 0;  // accepted, some joint clamped to its limits
   bool fault_latched = false;
   std::string last_event;
 };

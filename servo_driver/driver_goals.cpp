@@ -1,11 +1,10 @@
 // The servo driver's goal shaping: the takeover ramp, the speed limit, the goal writes.
 
-#include "servo_driver/driver.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "servo_driver/driver.h"
 #include "servo_driver/driver_internal.h"
 
 namespace hexapod::servo {

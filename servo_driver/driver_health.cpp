@@ -1,12 +1,11 @@
 // The servo driver's health: feedback reads and their checks, hardware errors, alerts, the
 // slow status reads.
 
-#include "servo_driver/driver.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "servo_driver/driver.h"
 #include "servo_driver/driver_internal.h"
 
 namespace hexapod::servo {

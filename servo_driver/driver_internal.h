@@ -50,7 +50,7 @@ inline std::string HardwareErrorText(int bits) {
 }
 
 inline std::vector<dxl::SyncWriteEntry> SameValue(std::span<const uint8_t> ids, int64_t value,
-                                           uint16_t size) {
+                                                  uint16_t size) {
   std::vector<dxl::SyncWriteEntry> entries;
   for (uint8_t id : ids) entries.push_back({id, dxl::EncodeValue(value, size)});
   return entries;

@@ -1,12 +1,11 @@
 // The servo driver's start-up: ping, reboot, read where the servos are, torque on there,
 // arm the watchdog (the bumpless takeover begins here).
 
-#include "servo_driver/driver.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "servo_driver/driver.h"
 #include "servo_driver/driver_internal.h"
 
 namespace hexapod::servo {

@@ -112,7 +112,8 @@ int Main(int argc, char** argv) {
     }
     // Wait for the next cycle, handling commands as they come. Without a port there is
     // nothing to pace against: idle at 100 Hz at most.
-    pacer.set_period_us(driver.status().port_open ? period_us : std::max<int64_t>(period_us, 10000));
+    pacer.set_period_us(driver.status().port_open ? period_us
+                                                  : std::max<int64_t>(period_us, 10000));
     pacer.WaitAndHandle(*lcm);
   }
   if (o.stats) std::fputs(stats.Line(driver.status()).c_str(), stdout);

@@ -60,10 +60,9 @@ hexapod::servo_status_t ToServoStatus(const DriverStatus& s, const std::string& 
   m.commands_clamped = s.commands_clamped;
   m.fault_latched = s.fault_latched;
   m.last_event = s.last_event;
-  bus::ReportGate(gate,
-                  {{"non_finite", s.rejected_non_finite},
-                   {"outside_limits", s.rejected_outside_limits}},
-                  &m);
+  bus::ReportGate(
+      gate, {{"non_finite", s.rejected_non_finite}, {"outside_limits", s.rejected_outside_limits}},
+      &m);
   return m;
 }
 

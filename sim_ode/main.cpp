@@ -55,7 +55,8 @@ int Run(const Options& opt) {
 
   Simulator sim(robot, config, start);
   RunInfo run;
-  if (!opt.quiet) std::fputs(StartLine(sim, config, opt.start, opt.lockstep, speed).c_str(), stderr);
+  if (!opt.quiet)
+    std::fputs(StartLine(sim, config, opt.start, opt.lockstep, speed).c_str(), stderr);
   const int64_t status_every = std::max<int64_t>(1, std::llround(robot.gait.control_rate_hz));
 
   const int64_t t0 = bus::MonotonicMicros();

@@ -30,8 +30,7 @@ double ServoGoal(double commanded_rad, const ServoParams& servo, bool* clamped) 
   return goal;
 }
 
-double ServoVelocity(double goal_rad, double angle_rad, const ServoParams& servo,
-                     double step_s) {
+double ServoVelocity(double goal_rad, double angle_rad, const ServoParams& servo, double step_s) {
   // The loop's error decays as exp(-gain t): over a step of step_s that is the rate below,
   // which tends to gain * error as the step shrinks.
   const double gain =

@@ -1,13 +1,13 @@
 #include "sim_ode/sim_model.h"
 
-#include "sim_ode/body_snapshot.h"
-
 #include <ode/ode.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
+#include "sim_ode/body_snapshot.h"
 
 namespace hexapod::sim {
 namespace {
@@ -233,7 +233,8 @@ OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const
   m.contact_feedback.resize(max_points);
   m.contact_leg.resize(max_points);
   std::vector<dBodyID> bodies = {m.body};
-  for (const auto& leg_links : m.links) bodies.insert(bodies.end(), leg_links.begin(), leg_links.end());
+  for (const auto& leg_links : m.links)
+    bodies.insert(bodies.end(), leg_links.begin(), leg_links.end());
   m.before_step = std::make_unique<BodySnapshot>(std::move(bodies));
   m.Place(body_pose, q);
 }
@@ -284,7 +285,8 @@ void OdeModel::Step(double dt) {
   };
   if (optimistic) {
     for (int j = 0; j < kNumJoints; ++j)
-      if (m.motor_limit_nm[j] > 0) dJointSetAMotorParam(m.motors[j], dParamFMax, m.motor_limit_nm[j]);
+      if (m.motor_limit_nm[j] > 0)
+        dJointSetAMotorParam(m.motors[j], dParamFMax, m.motor_limit_nm[j]);
     m.servo_at_limit = beyond(1.0);
     if (m.servo_at_limit) {
       m.before_step->Restore();

@@ -40,7 +40,6 @@
 
 namespace hexapod::sim {
 
-
 /// A rigid pose in the world: position (m) and orientation (unit quaternion, body to world).
 struct Pose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();

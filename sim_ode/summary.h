@@ -12,10 +12,10 @@ namespace hexapod::sim {
 
 /// What the shell adds to the core's statistics.
 struct RunInfo {
-  double wall_time_s = 0;          // s, wall clock from the first to the last tick
-  int64_t lockstep_timeouts = 0;   // periods stepped without a matching command
-  int64_t commands_received = 0;   // HEXAPOD_JOINT_CMD messages, decoded or not
-  int64_t commands_stale = 0;      // lockstep: answers for another state tick, ignored
+  double wall_time_s = 0;         // s, wall clock from the first to the last tick
+  int64_t lockstep_timeouts = 0;  // periods stepped without a matching command
+  int64_t commands_received = 0;  // HEXAPOD_JOINT_CMD messages, decoded or not
+  int64_t commands_stale = 0;     // lockstep: answers for another state tick, ignored
   // Refused before the core by reason (bus/command_gate.h): undecodable_*, auth_*,
   // other_controller, no_controller_id.
   std::map<std::string, int64_t> refused;

@@ -73,7 +73,8 @@ std::string FlagLiteral(std::string_view text) {
 void Walk(const toml::table& table, const std::string& prefix, std::string_view source,
           std::vector<std::pair<int, Axis>>* out) {
   for (const auto& [name, node] : table) {
-    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
     if (const auto* sub = node.as_table()) {
       Walk(*sub, key, source, out);
       continue;

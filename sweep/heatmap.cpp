@@ -32,9 +32,9 @@ double MetricOf(const PointResult* r, const std::string& name) {
 
 const std::vector<std::string>& HeatmapMetrics() {
   static const std::vector<std::string> names = {
-      "speed_m_s",      "max_tilt_rad",           "roll_rms_rad",
-      "pitch_rms_rad",  "height_swing_m",         "min_stability_margin_m",
-      "foot_slip_m",    "cost_of_transport",      "not_lifted_pair_ticks"};
+      "speed_m_s",     "max_tilt_rad",      "roll_rms_rad",
+      "pitch_rms_rad", "height_swing_m",    "min_stability_margin_m",
+      "foot_slip_m",   "cost_of_transport", "not_lifted_pair_ticks"};
   return names;
 }
 
@@ -73,15 +73,28 @@ std::map<std::string, std::string> HeatmapFiles(const std::vector<Axis>& axes,
       "# hexapod-sweep heatmap: one panel per figure; cells are grid points.\n"
       "set terminal pngcairo size 1500,1300 font ',10' noenhanced\n"
       "set output 'heatmap.png'\n"
-      "set palette defined (0 '#c6dbef', 0.5 '#ffffbf', 1 '#f4a582')\n"  // pale: labels stay legible
-      "set xlabel '" + axes[0].key + "'\n"
-      "set ylabel '" + axes[1].key + "'\n"
-      "set xtics " + Tics(axes[0]) + "\n"
-      "set ytics " + Tics(axes[1]) + "\n"
-      "set xrange [-0.5:" + std::to_string(nx) + "-0.5]\n"
-      "set yrange [-0.5:" + std::to_string(ny) + "-0.5]\n"
-      "set multiplot layout 3,3 title 'hexapod-sweep: " + std::to_string(results.size()) +
-      " of " + std::to_string(nx * ny) + " points'\n";
+      "set palette defined (0 '#c6dbef', 0.5 '#ffffbf', 1 '#f4a582')\n"  // pale: labels stay
+                                                                         // legible
+      "set xlabel '" +
+      axes[0].key +
+      "'\n"
+      "set ylabel '" +
+      axes[1].key +
+      "'\n"
+      "set xtics " +
+      Tics(axes[0]) +
+      "\n"
+      "set ytics " +
+      Tics(axes[1]) +
+      "\n"
+      "set xrange [-0.5:" +
+      std::to_string(nx) +
+      "-0.5]\n"
+      "set yrange [-0.5:" +
+      std::to_string(ny) +
+      "-0.5]\n"
+      "set multiplot layout 3,3 title 'hexapod-sweep: " +
+      std::to_string(results.size()) + " of " + std::to_string(nx * ny) + " points'\n";
   // Cell labels: three significant digits, two when the cells get small.
   const std::string label_format = nx > 6 || ny > 6 ? "%.2g" : "%.3g";
   for (size_t k = 0; k < names.size(); ++k) {
@@ -92,9 +105,13 @@ std::map<std::string, std::string> HeatmapFiles(const std::vector<Axis>& axes,
       if (const double v = MetricOf(&r, names[k]); std::isfinite(v))
         largest = std::max(largest, std::abs(v));
     const bool milli = largest > 0 && largest < 0.1;
-    gp += "set title '" + names[k] + (milli ? " (labels x 1000)" : "") + "'\n"
-          "plot 'heatmap.dat' using 1:2:" + col + " with image notitle, \\\n"
-          "     '' using 1:2:(sprintf('" + label_format + "', $" + col + (milli ? " * 1000" : "") +
+    gp += "set title '" + names[k] + (milli ? " (labels x 1000)" : "") +
+          "'\n"
+          "plot 'heatmap.dat' using 1:2:" +
+          col +
+          " with image notitle, \\\n"
+          "     '' using 1:2:(sprintf('" +
+          label_format + "', $" + col + (milli ? " * 1000" : "") +
           ")) with labels font ',8' notitle\n";
   }
   gp += "unset multiplot\n";

@@ -51,7 +51,8 @@ class Progress {
     char eta[48] = "";
     if (ran > 0 && left > 0) std::snprintf(eta, sizeof eta, ", about %.0f s left", t / ran * left);
     if (tty_) {
-      std::fprintf(stderr, "\rhexapod-sweep: %zu/%zu points done, %zu running, %zu failed, %.0f s%s  ",
+      std::fprintf(stderr,
+                   "\rhexapod-sweep: %zu/%zu points done, %zu running, %zu failed, %.0f s%s  ",
                    done_, points_, running, failed_, t, eta);
     } else {
       std::fprintf(stderr, "hexapod-sweep: point %zu %s (%zu/%zu done, %zu failed, %.1f s%s)\n",

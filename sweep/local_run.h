@@ -15,11 +15,11 @@
 namespace hexapod::sweep {
 
 struct LocalRunSummary {
-  size_t points = 0;        // in the grid
-  size_t already_done = 0;  // found in DIR at the start
-  size_t ran = 0;           // finished by this run
-  size_t failed = 0;        // exited without a result
-  bool interrupted = false; // stopped by SIGINT / SIGTERM
+  size_t points = 0;         // in the grid
+  size_t already_done = 0;   // found in DIR at the start
+  size_t ran = 0;            // finished by this run
+  size_t failed = 0;         // exited without a result
+  bool interrupted = false;  // stopped by SIGINT / SIGTERM
   double wall_s = 0;
 };
 

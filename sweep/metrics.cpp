@@ -84,7 +84,8 @@ void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& tele
 
   const sim::OdeModel& model = sim.model();
   for (int leg = 0; leg < kNumLegs; ++leg)
-    slip_.Sample(leg, t.foot_contact[leg], t.foot_position[leg], model.LinkPose(leg, 2).orientation);
+    slip_.Sample(leg, t.foot_contact[leg], t.foot_position[leg],
+                 model.LinkPose(leg, 2).orientation);
   for (int j = 0; j < kNumJoints; ++j)
     m_.energy_j += std::abs(model.JointTorque(j) * model.JointRate(j)) * dt;
   last_status_ = st;

@@ -19,27 +19,27 @@
 namespace hexapod::sweep {
 
 struct MissionMetrics {
-  double duration_s = 0;           // sim time run
-  double distance_m = 0;           // start to end of the body centre, horizontal, straight line
-  double path_length_m = 0;        // along the path of the body centre, horizontal
-  double walking_time_s = 0;       // sim time while walking
-  double speed_m_s = 0;            // path covered while walking / walking time
-  double heading_change_rad = 0;   // body yaw, end minus start, + counter-clockwise
-  double heading_error_rad = 0;    // |heading change - the turn the script commanded|
-  double roll_rms_rad = 0;         // RMS of the body roll while walking
-  double pitch_rms_rad = 0;        // RMS of the body pitch while walking
-  double max_tilt_rad = 0;         // largest angle between body z and world z, whole run
-  double height_swing_m = 0;       // max - min body centre height while walking
+  double duration_s = 0;              // sim time run
+  double distance_m = 0;              // start to end of the body centre, horizontal, straight line
+  double path_length_m = 0;           // along the path of the body centre, horizontal
+  double walking_time_s = 0;          // sim time while walking
+  double speed_m_s = 0;               // path covered while walking / walking time
+  double heading_change_rad = 0;      // body yaw, end minus start, + counter-clockwise
+  double heading_error_rad = 0;       // |heading change - the turn the script commanded|
+  double roll_rms_rad = 0;            // RMS of the body roll while walking
+  double pitch_rms_rad = 0;           // RMS of the body pitch while walking
+  double max_tilt_rad = 0;            // largest angle between body z and world z, whole run
+  double height_swing_m = 0;          // max - min body centre height while walking
   double min_stability_margin_m = 0;  // smallest static stability margin while walking, the
                                       // support polygon spanned by the feet not in the air
-  double foot_slip_m = 0;          // largest slide of one foot over one stance (rolling excluded)
-  double energy_j = 0;             // mechanical work of the servos, sum of |torque x rate| dt
-  double cost_of_transport = 0;    // energy / (mass g distance), dimensionless
-  int64_t swings = 0;              // walking swings completed
+  double foot_slip_m = 0;            // largest slide of one foot over one stance (rolling excluded)
+  double energy_j = 0;               // mechanical work of the servos, sum of |torque x rate| dt
+  double cost_of_transport = 0;      // energy / (mass g distance), dimensionless
+  int64_t swings = 0;                // walking swings completed
   int64_t touchdown_wait_ticks = 0;  // ticks the controller waited for touch-downs
-  int64_t touchdown_timeouts = 0;  // swings ended by the timeout, feet not measured down
-  int64_t not_lifted_pair_ticks = 0;  // walking ticks at which the feet off the ground were
-                                      // not exactly the lifted ones (sim_ode walking_test's rule)
+  int64_t touchdown_timeouts = 0;    // swings ended by the timeout, feet not measured down
+  int64_t not_lifted_pair_ticks = 0;   // walking ticks at which the feet off the ground were
+                                       // not exactly the lifted ones (sim_ode walking_test's rule)
   int64_t standing_foot_up_ticks = 0;  // ticks standing with no foot lifted (standing still or
                                        // moving the body) at which a foot was in the air
   int64_t link_contact_steps = 0;  // physics steps in which a link or the body touched the ground

@@ -38,8 +38,8 @@ std::string PointResultJson(const PointResult& r, std::string_view plan_fingerpr
   return j.dump(2) + "\n";
 }
 
-std::optional<PointResult> ParsePointResult(std::string_view text, std::string_view plan_fingerprint,
-                                            size_t index) {
+std::optional<PointResult> ParsePointResult(std::string_view text,
+                                            std::string_view plan_fingerprint, size_t index) {
   try {
     const Json j = Json::parse(text);
     if (j.at("format") != kFormat || j.at("plan") != plan_fingerprint ||

@@ -29,7 +29,7 @@ PointResult RunPoint(const SweepPlan& plan, size_t index);
 std::string PointResultJson(const PointResult& r, std::string_view plan_fingerprint);
 /// The result in `text` when it is a complete result of point `index` of the plan with this
 /// fingerprint; nothing otherwise (another plan, another point, a damaged file).
-std::optional<PointResult> ParsePointResult(std::string_view text, std::string_view plan_fingerprint,
-                                            size_t index);
+std::optional<PointResult> ParsePointResult(std::string_view text,
+                                            std::string_view plan_fingerprint, size_t index);
 
 }  // namespace hexapod::sweep

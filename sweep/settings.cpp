@@ -85,7 +85,8 @@ PointConfig ApplySettings(const ConfigTexts& base, const Settings& settings) {
     sim_text = ToText(t);
   }
   PointConfig c{ParseRobotDescription(robot_text, base.robot_source),
-                sim::ParseSimConfig(sim_text, base.sim_source), {}};
+                sim::ParseSimConfig(sim_text, base.sim_source),
+                {}};
   c.controller = gait::ControllerConfig::FromDescription(c.robot);
   ApplyController(controller_settings, &c.controller);
   try {

@@ -12,9 +12,9 @@
 namespace hexapod::sweep {
 
 struct SlurmJob {
-  std::string program;   // absolute path of hexapod-sweep
-  std::string out_dir;   // absolute path of the sweep directory
-  size_t points = 0;     // array tasks 0 .. points - 1
+  std::string program;     // absolute path of hexapod-sweep
+  std::string out_dir;     // absolute path of the sweep directory
+  size_t points = 0;       // array tasks 0 .. points - 1
   size_t max_running = 0;  // M of %M (tasks at once)
   std::string job_name = "hexapod-sweep";
 };

@@ -55,7 +55,8 @@ void PrepareSweepDir(const std::string& dir, const SweepPlan& plan) {
   const std::string text = PlanJson(plan);
   if (const auto existing = ReadFile(plan_path)) {
     if (*existing != text)
-      throw SweepError(dir + " holds another sweep (its sweep.json differs from this one's): "
+      throw SweepError(dir +
+                       " holds another sweep (its sweep.json differs from this one's): "
                        "give another --out, or remove it");
   } else {
     std::error_code ec;

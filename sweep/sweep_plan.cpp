@@ -47,7 +47,8 @@ SweepPlan ParsePlanJson(std::string_view text, std::string_view source) {
     p.duration_s = j.at("duration_s").get<double>();
     p.start = j.at("start").get<std::string>();
     for (const Json& a : j.at("axes"))
-      p.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
+      p.axes.push_back(
+          {a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
     return p;
   } catch (const nlohmann::json::exception& e) {
     throw SweepError(std::string(source) + ": not a valid sweep plan: " + e.what());

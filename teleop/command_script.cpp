@@ -36,12 +36,15 @@ class LineParser {
   /// "<source>:<line>: ", the prefix of its errors and warnings.
   std::string Where() const { return std::string(source_) + ":" + std::to_string(line_) + ": "; }
 
-  [[noreturn]] void Fail(std::string_view what) const { throw ScriptError(Where() + std::string(what)); }
+  [[noreturn]] void Fail(std::string_view what) const {
+    throw ScriptError(Where() + std::string(what));
+  }
 
   double Number(std::string_view text, std::string_view what) const {
     double v = 0;
     auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || ptr != text.data() + text.size()) Fail("bad number '" + std::string(text) + "' for " + std::string(what));
+    if (ec != std::errc() || ptr != text.data() + text.size())
+      Fail("bad number '" + std::string(text) + "' for " + std::string(what));
     if (!std::isfinite(v)) Fail("non-finite number for " + std::string(what));
     return v;
   }
@@ -69,7 +72,8 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
   size_t pos = 0;
   while (pos <= text.size() && !script.has_end) {
     size_t nl = text.find('\n', pos);
-    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    std::string_view line =
+        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     pos = (nl == std::string_view::npos) ? text.size() + 1 : nl + 1;
     ++line_no;
     if (size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
@@ -79,13 +83,15 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
     if (words.size() < 2) p.Fail("expected '<time> <command> ...'");
     const double t = p.Number(words[0], "the time");
     if (t < 0) p.Fail("negative time");
-    if (t < last_t) p.Fail("time goes backwards (" + std::string(words[0]) + " after " + std::to_string(last_t) + ")");
+    if (t < last_t)
+      p.Fail("time goes backwards (" + std::string(words[0]) + " after " + std::to_string(last_t) +
+             ")");
     last_t = t;
     const std::string_view verb = words[1];
 
-    static constexpr std::string_view kVerbs[] = {"walk",  "turn",    "body",    "gait", "stand",
-                                                  "sit",   "estop",   "reset",   "release",
-                                                  "neutral", "end"};
+    static constexpr std::string_view kVerbs[] = {"walk",    "turn",    "body",  "gait",
+                                                  "stand",   "sit",     "estop", "reset",
+                                                  "release", "neutral", "end"};
     if (std::find(std::begin(kVerbs), std::end(kVerbs), verb) == std::end(kVerbs)) {
       p.Fail("unknown command '" + std::string(verb) + "'");
     }
@@ -95,11 +101,13 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
       std::vector<std::string_view> seen;
       for (size_t i = 2; i < words.size(); ++i) {
         size_t eq = words[i].find('=');
-        if (eq == std::string_view::npos) p.Fail("expected key=value, got '" + std::string(words[i]) + "'");
+        if (eq == std::string_view::npos)
+          p.Fail("expected key=value, got '" + std::string(words[i]) + "'");
         std::string_view key = words[i].substr(0, eq), value = words[i].substr(eq + 1);
         bool known = false;
         for (auto a : allowed) known |= (a == key);
-        if (!known) p.Fail("unknown key '" + std::string(key) + "' for '" + std::string(verb) + "'");
+        if (!known)
+          p.Fail("unknown key '" + std::string(key) + "' for '" + std::string(verb) + "'");
         if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
           script.warnings.push_back(p.Where() + "key '" + std::string(key) +
                                     "' given twice; the last value (" + std::string(value) +
@@ -115,7 +123,8 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
         state.walk_m[k == "vx" ? 0 : 1] = p.Number(v, k);
       });
     } else if (verb == "turn") {
-      keys({"rate"}, [&](std::string_view k, std::string_view v) { state.yaw_rate = p.Number(v, k); });
+      keys({"rate"},
+           [&](std::string_view k, std::string_view v) { state.yaw_rate = p.Number(v, k); });
     } else if (verb == "body") {
       keys({"x", "y", "z", "roll", "pitch", "yaw"}, [&](std::string_view k, std::string_view v) {
         const double n = p.Number(v, k);
@@ -129,11 +138,13 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
     } else if (verb == "gait") {
       keys({"name", "stride", "foot_height", "k_max"}, [&](std::string_view k, std::string_view v) {
         if (k == "name") {
-          if (v != "pair" && v != "tripod" && v != "wave") p.Fail("unknown gait '" + std::string(v) + "'");
+          if (v != "pair" && v != "tripod" && v != "wave")
+            p.Fail("unknown gait '" + std::string(v) + "'");
           state.gait_name = std::string(v);
         } else if (k == "k_max") {
           const double n = p.Number(v, k);
-          if (n != std::floor(n) || n < 1 || n > 10000) p.Fail("k_max must be an integer in 1..10000");
+          if (n != std::floor(n) || n < 1 || n > 10000)
+            p.Fail("k_max must be an integer in 1..10000");
           state.k_max = static_cast<int32_t>(n);
         } else {
           const double n = p.Number(v, k);
@@ -143,11 +154,16 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
       });
     } else {
       if (words.size() != 2) p.Fail("'" + std::string(verb) + "' takes no arguments");
-      if (verb == "stand") state.mode_request = teleop_cmd_t::MODE_STAND;
-      else if (verb == "sit") state.mode_request = teleop_cmd_t::MODE_SIT;
-      else if (verb == "estop") state.mode_request = teleop_cmd_t::MODE_ESTOP;
-      else if (verb == "reset") state.mode_request = teleop_cmd_t::MODE_RESET;
-      else if (verb == "release") state.mode_request = teleop_cmd_t::MODE_RELEASE;
+      if (verb == "stand")
+        state.mode_request = teleop_cmd_t::MODE_STAND;
+      else if (verb == "sit")
+        state.mode_request = teleop_cmd_t::MODE_SIT;
+      else if (verb == "estop")
+        state.mode_request = teleop_cmd_t::MODE_ESTOP;
+      else if (verb == "reset")
+        state.mode_request = teleop_cmd_t::MODE_RESET;
+      else if (verb == "release")
+        state.mode_request = teleop_cmd_t::MODE_RELEASE;
       else if (verb == "neutral") {
         state.walk_m[0] = state.walk_m[1] = 0;
         state.yaw_rate = 0;
@@ -210,8 +226,9 @@ std::vector<std::string> ScriptWarnings(const CommandScript& script, std::string
     if (!HasMotion(c)) {
       armed = true;
     } else if (!armed && !warned_unarmed) {
-      out.push_back(where(step) + "motion before any neutral command: the controller ignores it "
-                                  "until it sees one (start with e.g. '0 stand' or '0 neutral')");
+      out.push_back(where(step) +
+                    "motion before any neutral command: the controller ignores it "
+                    "until it sees one (start with e.g. '0 stand' or '0 neutral')");
       warned_unarmed = true;
     }
     const double stride = c.stride_m > 0 ? c.stride_m : default_stride_m;

@@ -31,8 +31,8 @@ class ScriptError : public std::runtime_error {
 };
 
 struct ScriptStep {
-  double t_s = 0;      // time from which `command` is in force, seconds
-  int line = 0;        // 1-based source line
+  double t_s = 0;          // time from which `command` is in force, seconds
+  int line = 0;            // 1-based source line
   teleop_cmd_t command{};  // the full command state; utime, seq and sender are left empty
 };
 

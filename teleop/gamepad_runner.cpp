@@ -22,14 +22,14 @@ int RunGamepad(RunContext& ctx, const std::string& device, const std::string& co
   SdlGamepads pads(selector, controller_db, ctx.log);
   if (pads.mappings_added() > 0)
     ctx.log("added " + std::to_string(pads.mappings_added()) + " controller mappings from " +
-        controller_db);
+            controller_db);
   std::unique_ptr<VirtualGamepad> feeder;
   if (vscript) feeder = std::make_unique<VirtualGamepad>(*vscript);
   if (!feeder && !pads.connected()) {
     ctx.log("no gamepad found (looking for " + selector.Describe() + "); SDL sees:\n  " +
-        pads.ListDevices() +
-        "  waiting for one to be plugged in; meanwhile publishing neutral commands with "
-        "connected=false. No gamepad? Use --keyboard or --script FILE.");
+            pads.ListDevices() +
+            "  waiting for one to be plugged in; meanwhile publishing neutral commands with "
+            "connected=false. No gamepad? Use --keyboard or --script FILE.");
   }
 
   WallClock clock(ctx.stop);
@@ -78,8 +78,9 @@ int RunGamepad(RunContext& ctx, const std::string& device, const std::string& co
     }
     double wake = schedule.NextDue(changed);
     if (feeder)
-      wake = std::min({wake, feeder->NextEventTime(),
-                       vscript->has_end ? vscript->end_s : std::numeric_limits<double>::infinity()});
+      wake =
+          std::min({wake, feeder->NextEventTime(),
+                    vscript->has_end ? vscript->end_s : std::numeric_limits<double>::infinity()});
     const double wait_s = wake - clock.Now();
     pads.Wait(wait_s <= 0 ? 0 : std::min(100, static_cast<int>(std::ceil(wait_s * 1000))));
   }

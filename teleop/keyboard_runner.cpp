@@ -45,7 +45,8 @@ int RunKeyboard(RunContext& ctx) {
   RawTerminal terminal(STDIN_FILENO);
   if (!terminal.active())
     ctx.log("stdin is not a terminal: reading keys from it as they come (no raw mode)");
-  std::cerr << "hexapod-teleop keyboard mode, publishing on " << ctx.pub->teleop_channel() << "\r\n";
+  std::cerr << "hexapod-teleop keyboard mode, publishing on " << ctx.pub->teleop_channel()
+            << "\r\n";
   std::string help = KeyboardHelp();
   for (size_t p = 0; (p = help.find('\n', p)) != std::string::npos; p += 2)
     help.replace(p, 1, "\r\n");

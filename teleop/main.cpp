@@ -90,8 +90,8 @@ int Main(int argc, char** argv) {
           "); running with normal scheduling");
   }
   if (!o.quiet)
-    Log("sender '" + o.sender + "', " + std::to_string(o.rate_hz) + " Hz on " + pub.teleop_channel() +
-        (pub.signing() ? ", signed" : ""));
+    Log("sender '" + o.sender + "', " + std::to_string(o.rate_hz) + " Hz on " +
+        pub.teleop_channel() + (pub.signing() ? ", signed" : ""));
 
   int rc = 0;
   if (o.keyboard) {

@@ -12,7 +12,6 @@ using internal::Finite;
 
 namespace {
 
-
 // Steps taken so far for a button held `held_s`: one at the press, then one per interval
 // after the repeat delay.
 int StepsForHold(const MappingConfig& c, double held_s) {
@@ -35,7 +34,6 @@ MapperState InitialMapperState(const GaitLimits& limits) {
   s.gait_index = limits.gait_index;
   return s;
 }
-
 
 void RampBodyRates(const MappingConfig& config, const teleop_cmd_t& target, double dt_s,
                    teleop_cmd_t* current) {

@@ -1,10 +1,11 @@
 // Reading the mapping file (teleop/config/xbox360.toml) into a MappingConfig.
 
+#include "teleop/mapping_config.h"
+
 #include <array>
 
 #include "robot_model/data_files.h"
 #include "robot_model/toml_reader.h"
-#include "teleop/mapping_config.h"
 
 namespace hexapod::teleop {
 namespace {
@@ -27,7 +28,6 @@ void ButtonKey(TomlReader& r, const std::string& key, int* out) {
   }
   *out = *b;
 }
-
 
 constexpr std::array<std::string_view, kNumActions> kActionNames = {
     "body_up",   "body_down",     "body_yaw_left",  "body_yaw_right",

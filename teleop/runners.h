@@ -7,10 +7,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <optional>
 #include <string>
-
-#include <lcm/lcm-cpp.hpp>
 
 #include "bus/auth.h"
 #include "bus/publisher.h"
@@ -47,11 +46,11 @@ struct RunContext {
   TeleopPublisher* pub = nullptr;
   MappingConfig mapping;
   GaitLimits limits;
-  double period_s = 0.02;       // the fixed publish rate
+  double period_s = 0.02;         // the fixed publish rate
   double min_interval_s = 0.005;  // the cap on publishing on change
   bool quiet = false;
-  double report_period_s = 0;   // script mode: print "t=<script time>" this often (0: never)
-  std::function<bool()> stop;   // SIGINT, SIGTERM or SIGHUP seen
+  double report_period_s = 0;  // script mode: print "t=<script time>" this often (0: never)
+  std::function<bool()> stop;  // SIGINT, SIGTERM or SIGHUP seen
   std::function<void(const std::string&)> log;
 };
 

@@ -18,7 +18,8 @@ int RunScript(RunContext& ctx, const CommandScript& script, TeleopClock& clock) 
     if (t >= next_report_s) {  // for scripts that wait on the run (viewer/make_pictures.sh)
       std::printf("t=%.3f\n", t);
       std::fflush(stdout);
-      next_report_s += ctx.report_period_s * (1 + std::floor((t - next_report_s) / ctx.report_period_s));
+      next_report_s +=
+          ctx.report_period_s * (1 + std::floor((t - next_report_s) / ctx.report_period_s));
     }
     if (player.done() || !clock.WaitUntil(std::min(player.NextWake(t), next_report_s))) break;
   }

@@ -41,10 +41,17 @@ SimTimeClock::SimTimeClock(lcm::LCM& lcm, const std::string& joint_state_channel
 
 void SimTimeClock::OnState(const joint_state_t& m) {
   switch (clock_.Accept(m.source, m.tick, m.utime)) {
-    case bus::SimClock::Offer::kAdvanced: ++followed_; break;
-    case bus::SimClock::Offer::kRepeat: break;
-    case bus::SimClock::Offer::kNotSim: ++not_sim_; break;
-    case bus::SimClock::Offer::kOutOfSequence: ++out_of_sequence_; break;
+    case bus::SimClock::Offer::kAdvanced:
+      ++followed_;
+      break;
+    case bus::SimClock::Offer::kRepeat:
+      break;
+    case bus::SimClock::Offer::kNotSim:
+      ++not_sim_;
+      break;
+    case bus::SimClock::Offer::kOutOfSequence:
+      ++out_of_sequence_;
+      break;
   }
 }
 
@@ -65,9 +72,8 @@ bool SimTimeClock::WaitUntil(double t_s) {
 std::string SimTimeClock::IgnoredSummary() const {
   const int64_t bad = states_.undecodable();
   if (not_sim_ + out_of_sequence_ + bad == 0) return "";
-  return std::to_string(not_sim_) + " not from the simulator, " +
-         std::to_string(out_of_sequence_) + " out of sequence, " + std::to_string(bad) +
-         " malformed";
+  return std::to_string(not_sim_) + " not from the simulator, " + std::to_string(out_of_sequence_) +
+         " out of sequence, " + std::to_string(bad) + " malformed";
 }
 
 }  // namespace hexapod::teleop

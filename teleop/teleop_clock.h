@@ -8,9 +8,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <string>
-
 #include <lcm/lcm-cpp.hpp>
+#include <string>
 
 #include "bus/inbox.h"
 #include "bus/sim_clock.h"

@@ -46,7 +46,6 @@ bool SameContent(const teleop_cmd_t& a, const teleop_cmd_t& b) {
          a.mode_request == b.mode_request;
 }
 
-
 void MakeNeutral(teleop_cmd_t* c) {
   c->walk_m[0] = c->walk_m[1] = 0;
   c->yaw_rate = 0;

@@ -20,6 +20,7 @@ if(NOT HEXAPOD_SANITIZE)  # its children cap their address space, which ASan can
 endif()
 hexapod_add_test(NAME udpm_loopback_test SOURCES udpm_loopback_test.cpp LIBS hexapod_bus NETNS)
 hexapod_add_script_test(NAME tree_hygiene_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_hygiene_test.sh TIMEOUT 60)
+hexapod_add_script_test(NAME format_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh TIMEOUT 120)
 if(HEXAPOD_BUILD_JAVA)
   hexapod_add_script_test(NAME spy_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh TIMEOUT 60)
 endif()

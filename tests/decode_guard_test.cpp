@@ -11,6 +11,7 @@
 // test decode_guard_unguarded_test): there the sweep must find failures, run in child
 // processes, which shows that the sweep can fail and that the guard is what passes it.
 
+#include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,8 +23,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "hexapod_test/probe_t.hpp"
 #include "tests/support/sample_messages.h"
@@ -80,10 +79,10 @@ void Overwrite(std::vector<uint8_t>* buf, size_t at, int32_t v) {
 
 // What one decode of damaged bytes did.
 enum class Outcome {
-  kKept,       // an error, or a message that encodes back to exactly the bytes it consumed
-  kWrongBytes, // a message that encodes to other bytes, or claimed more bytes than it had
-  kThrew,      // an exception (the guarded decoders never throw)
-  kCrashed,    // killed by a signal (only seen in a child process)
+  kKept,        // an error, or a message that encodes back to exactly the bytes it consumed
+  kWrongBytes,  // a message that encodes to other bytes, or claimed more bytes than it had
+  kThrew,       // an exception (the guarded decoders never throw)
+  kCrashed,     // killed by a signal (only seen in a child process)
 };
 
 template <class T>
@@ -138,7 +137,8 @@ SweepResult SweepBoundaries(bool in_child) {
       ++r.cases;
       const Outcome o = in_child ? InChild([&] { return Decode<T>(bytes); }) : Decode<T>(bytes);
       if (o == Outcome::kKept) continue;
-      if (r.failures() == 0) r.first_failure = "byte " + std::to_string(at) + " = " + std::to_string(v);
+      if (r.failures() == 0)
+        r.first_failure = "byte " + std::to_string(at) + " = " + std::to_string(v);
       r.wrong_bytes += o == Outcome::kWrongBytes;
       r.threw += o == Outcome::kThrew;
       r.crashed += o == Outcome::kCrashed;
@@ -244,8 +244,8 @@ TEST(DecodeGuardUnguardedTest, TheSweepFindsLcmGensUnguardedDecodersUnsafe) {
   const SweepResult probe = SweepBoundaries<hexapod_test::probe_t>(true);
   EXPECT_GT(probe.threw + probe.crashed, 0) << "lcm-gen's probe_t decoder was safe";
   for (const auto& [name, r] : {std::pair{"teleop_cmd_t", teleop}, std::pair{"probe_t", probe}}) {
-    std::printf("unguarded %s: %d cases: %d threw, %d crashed, %d wrong bytes (first: %s)\n",
-                name, r.cases, r.threw, r.crashed, r.wrong_bytes, r.first_failure.c_str());
+    std::printf("unguarded %s: %d cases: %d threw, %d crashed, %d wrong bytes (first: %s)\n", name,
+                r.cases, r.threw, r.crashed, r.wrong_bytes, r.first_failure.c_str());
   }
 }
 

@@ -1,11 +1,11 @@
 // Tests lcmtypes/*.lcm: every message type encodes and decodes to itself, and a decoder
 // rejects a buffer of another type or a truncated one.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/gamepad_t.hpp"

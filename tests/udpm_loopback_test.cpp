@@ -1,12 +1,11 @@
 // Tests the bus isolation and LCM's udpm transport inside it: this test runs through
 // tools/netns-run, so it sees only loopback; a message published on udpm comes back.
 
+#include <gtest/gtest.h>
 #include <net/if.h>
 
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"

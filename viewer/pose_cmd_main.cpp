@@ -4,7 +4,6 @@
 // paper's Figs. 5-7 when no gait controller runs. Never run it beside hexapod-gait (two
 // controllers on one channel: the servos follow whichever holds their lock).
 
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>

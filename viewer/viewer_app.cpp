@@ -97,9 +97,8 @@ int RunViewer(const ViewerOptions& opt, const RobotDescription& robot) {
       std::cerr << "hexapod-view: " << e.what() << "\n";
       return 1;
     }
-    lcm_shell =
-        std::make_unique<ViewerLcm>(lcm.get(), &state, [] { return bus::MonotonicMicros(); },
-                                    bus::RobotChannels(opt.robot));
+    lcm_shell = std::make_unique<ViewerLcm>(
+        lcm.get(), &state, [] { return bus::MonotonicMicros(); }, bus::RobotChannels(opt.robot));
   }
 
   SdlWindow sdl;

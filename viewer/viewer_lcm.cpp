@@ -14,13 +14,15 @@ ViewerLcm::ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()>
           [this](const joint_state_t& m) { state_->OnJointState(m, clock_()); },
           CountAs(Channel::kJointStateSim)),
       truth_(
-          *lcm, ch(channels::kSimTruth), [this](const sim_truth_t& m) { state_->OnSimTruth(m, clock_()); },
+          *lcm, ch(channels::kSimTruth),
+          [this](const sim_truth_t& m) { state_->OnSimTruth(m, clock_()); },
           CountAs(Channel::kSimTruth)),
       imu_(
           *lcm, ch(channels::kImu), [this](const imu_t& m) { state_->OnImu(m, clock_()); },
           CountAs(Channel::kImu)),
       joint_cmds_(
-          *lcm, ch(channels::kJointCmd), [this](const joint_cmd_t& m) { state_->OnJointCmd(m, clock_()); },
+          *lcm, ch(channels::kJointCmd),
+          [this](const joint_cmd_t& m) { state_->OnJointCmd(m, clock_()); },
           CountAs(Channel::kJointCmd)),
       gait_status_(
           *lcm, ch(channels::kGaitStatus),

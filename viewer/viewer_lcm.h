@@ -7,8 +7,8 @@
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
 
-#include "bus/robot_channels.h"
 #include "bus/inbox.h"
+#include "bus/robot_channels.h"
 #include "viewer/viewer_state.h"
 
 namespace hexapod::viewer {

@@ -2,13 +2,12 @@
 
 #include "bus/auth.h"
 
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
@@ -63,7 +62,8 @@ TEST(AuthTest, EachReasonForRefusingIsTold) {
   const teleop_cmd_t earlier = Signed(signer, kNow + 5);
   const teleop_cmd_t later = Signed(signer, kNow + 10);  // delivered first
   ASSERT_EQ(verifier.Verify(later, kChannel, later.sender, kNow + 10), AuthVerdict::kOk);
-  EXPECT_EQ(verifier.Verify(earlier, kChannel, earlier.sender, kNow + 11), AuthVerdict::kOutOfOrder);
+  EXPECT_EQ(verifier.Verify(earlier, kChannel, earlier.sender, kNow + 11),
+            AuthVerdict::kOutOfOrder);
   Signer recorder(key, kNow - 4 * kWindow);  // a recording made a while ago
   const teleop_cmd_t old = Signed(recorder, kNow - 3 * kWindow);
   EXPECT_EQ(verifier.Verify(old, kChannel, "fresh-sender", kNow), AuthVerdict::kStale);

@@ -26,7 +26,7 @@ TEST(ControllerLockTest, AnotherTakesOverOnlyAfterTheHolderFellSilent) {
   EXPECT_EQ(lock.Accept(9, 1'500'000), Offer::kOther);     // 0.5 s: not yet
   EXPECT_EQ(lock.Accept(9, 1'500'001), Offer::kTookOver);  // a restarted controller
   EXPECT_EQ(lock.holder(), 9);
-  EXPECT_EQ(lock.Accept(7, 1'500'002), Offer::kOther);     // the old one back: refused now
+  EXPECT_EQ(lock.Accept(7, 1'500'002), Offer::kOther);  // the old one back: refused now
   EXPECT_EQ(lock.takeovers(), 1);
 }
 

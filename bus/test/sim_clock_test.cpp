@@ -35,12 +35,12 @@ TEST(SimClockTest, AStateThatIsNotTheNextIsIgnored) {
     EXPECT_EQ(c.tick(), o == Offer::kAdvanced ? tick : 10);
     return o;
   };
-  EXPECT_EQ(offer(9, 180'000), Offer::kOutOfSequence);                 // from the past
-  EXPECT_EQ(offer(11, 190'000), Offer::kOutOfSequence);                // time going back
-  EXPECT_EQ(offer(10 + 6, 320'000), Offer::kOutOfSequence);            // too many ticks ahead
-  EXPECT_EQ(offer(11, 200'000 + 1'000'001), Offer::kOutOfSequence);    // a time jump
-  EXPECT_EQ(offer(INT64_MAX, INT64_MAX), Offer::kOutOfSequence);       // a forgery
-  EXPECT_EQ(offer(10 + 5, 200'000 + 1'000'000), Offer::kAdvanced);     // the widest step
+  EXPECT_EQ(offer(9, 180'000), Offer::kOutOfSequence);               // from the past
+  EXPECT_EQ(offer(11, 190'000), Offer::kOutOfSequence);              // time going back
+  EXPECT_EQ(offer(10 + 6, 320'000), Offer::kOutOfSequence);          // too many ticks ahead
+  EXPECT_EQ(offer(11, 200'000 + 1'000'001), Offer::kOutOfSequence);  // a time jump
+  EXPECT_EQ(offer(INT64_MAX, INT64_MAX), Offer::kOutOfSequence);     // a forgery
+  EXPECT_EQ(offer(10 + 5, 200'000 + 1'000'000), Offer::kAdvanced);   // the widest step
 }
 
 TEST(SimClockTest, FollowsARestartedSimulatorAfterThreeStatesAndTimeGoesOn) {

@@ -4,8 +4,6 @@
 
 #include "gait_controller/controller.h"
 
-#include "gait_controller/controller_lcm.h"
-
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -13,6 +11,8 @@
 #include <functional>
 #include <limits>
 #include <vector>
+
+#include "gait_controller/controller_lcm.h"
 
 namespace hexapod::gait {
 namespace {
@@ -134,7 +134,9 @@ int64_t TouchdownWaits(int sim_lag, int hw_lag) {
   r.Step();
   std::vector<joint_cmd_t> sent(1, r.last);
   for (int t = 0; t < 60; ++t) {
-    auto at = [&](int lag) { return sent[std::max<int>(0, static_cast<int>(sent.size()) - 1 - lag)]; };
+    auto at = [&](int lag) {
+      return sent[std::max<int>(0, static_cast<int>(sent.size()) - 1 - lag)];
+    };
     // The simulator's state arrives last: "the latest state" would be the simulator's.
     if (hw_lag >= 0) r.c.OnJointState(StateOf(at(hw_lag), t + 1, joint_state_t::SOURCE_HARDWARE));
     if (sim_lag >= 0) r.c.OnJointState(StateOf(at(sim_lag), t + 1, joint_state_t::SOURCE_SIM));
@@ -181,8 +183,7 @@ TEST(ControllerTest, SettingsMessageRoundTripsAndBadValuesAreRefused) {
   for (auto spoil : std::vector<std::function<void(gait_config_t&)>>{
            [](gait_config_t& x) { x.touchdown_tolerance_m = std::nan(""); },
            [](gait_config_t& x) { x.touchdown_timeout_ticks = -1; },
-           [](gait_config_t& x) { x.deadman_ticks = 0; },
-           [](gait_config_t& x) { x.ik_mode = 9; },
+           [](gait_config_t& x) { x.deadman_ticks = 0; }, [](gait_config_t& x) { x.ik_mode = 9; },
            [](gait_config_t& x) { x.control_rate_hz = 0; },
            [](gait_config_t& x) { x.recentre_step_fraction = -1; }}) {
     gait_config_t bad = m;

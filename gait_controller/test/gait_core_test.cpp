@@ -689,9 +689,10 @@ RC_GTEST_PROP(GaitCoreProp, RecentringKeepsTheStanceHomeWhateverTheStickDoes, ()
     g.Step(c);
     worst = std::max(worst, WorstOffsetFromHome(g));
   }
-  const double turn = 0.5 * (cfg.gait.k_max + 1) / cfg.control_rate_hz * g.home_feet()[0].head<2>().norm();
+  const double turn =
+      0.5 * (cfg.gait.k_max + 1) / cfg.control_rate_hz * g.home_feet()[0].head<2>().norm();
   RC_LOG() << "worst " << worst << " m, k_max " << cfg.gait.k_max << ", every " << every
-            << ", saturated " << g.saturation_count() << "\n";
+           << ", saturated " << g.saturation_count() << "\n";
   RC_ASSERT(worst <= 1.5 * (cfg.gait.stride_m + turn));
   // A joint may touch its limit for a tick or two when a foot sits at the workspace's edge
   // (1-3 joint-ticks in 1 of ~200 runs); Table II alone saturates thousands (next test).
@@ -732,9 +733,11 @@ RC_GTEST_PROP(GaitCoreProp, RecentredSteadyWalkingIsTableII, ()) {
     for (int t = 0; t <= k_max; ++t) g.Step(c);
     for (int i = 0; i < kNumLegs; ++i) {
       const Eigen::Vector2d moved = (g.targets()[i] - before[i]).head<2>();
-      const Eigen::Vector2d expected = g.table().phases[p][i] ? c.walk_m : Eigen::Vector2d(-c.walk_m / (n - 1));
+      const Eigen::Vector2d expected =
+          g.table().phases[p][i] ? c.walk_m : Eigen::Vector2d(-c.walk_m / (n - 1));
       RC_ASSERT((moved - expected).norm() < 1e-9);
-      RC_ASSERT((g.targets()[i] - g.home_feet()[i]).head<2>().norm() <= 0.5 * c.walk_m.norm() + 1e-9);
+      RC_ASSERT((g.targets()[i] - g.home_feet()[i]).head<2>().norm() <=
+                0.5 * c.walk_m.norm() + 1e-9);
     }
   }
 }
@@ -758,7 +761,8 @@ RC_GTEST_PROP(GaitCoreProp, RecentringBoundsALiftedFootsStepAndTheJointSteps, ()
       const double psi = std::abs(c.yaw_rate) * (km + 1) / cfg.control_rate_hz;
       RC_ASSERT((g.targets()[i] - prev[i]).head<2>().norm() <=
                 max_h + prev[i].head<2>().norm() * psi / km);
-      RC_ASSERT((g.joints()[i] - prev_q[i]).cwiseAbs().maxCoeff() <= cfg.ik.max_joint_step_rad + 1e-12);
+      RC_ASSERT((g.joints()[i] - prev_q[i]).cwiseAbs().maxCoeff() <=
+                cfg.ik.max_joint_step_rad + 1e-12);
     }
     prev = g.targets();
     prev_q = g.joints();

@@ -19,13 +19,13 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
-#include "tests/support/child_process.h"
 #include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "robot_model/description.h"
+#include "tests/support/child_process.h"
 
 namespace hexapod {
 namespace {
@@ -40,7 +40,8 @@ const RobotDescription& Robot() {
 // The process under test (stopped with SIGTERM and reaped on destruction).
 std::unique_ptr<test::ChildProcess> Gait(std::vector<std::string> args) {
   args.insert(args.begin(), kBin);
-  return std::make_unique<test::ChildProcess>(args, test::ChildProcess::Options{.capture = false, .env = {}});
+  return std::make_unique<test::ChildProcess>(
+      args, test::ChildProcess::Options{.capture = false, .env = {}});
 }
 
 struct Bus {
@@ -167,8 +168,8 @@ TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
     }
   } sink{&configs};
   b.lcm->subscribe(channels::kGaitConfig, &Sink::On, &sink);
-  const auto p = Gait({"--ik-mode", "open", "--no-recentre", "--touchdown-timeout", "0.1", "--deadman",
-             "0.3", "--auto-stand"});
+  const auto p = Gait({"--ik-mode", "open", "--no-recentre", "--touchdown-timeout", "0.1",
+                       "--deadman", "0.3", "--auto-stand"});
   ASSERT_TRUE(b.PumpUntil([&] { return configs.size() >= 2; }, 5000));
   const gait_config_t& c = configs.front();
   EXPECT_EQ(c.tick, 0);

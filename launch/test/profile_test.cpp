@@ -30,7 +30,8 @@ exit_stops_all = true
 lcm_url = false
 )";
 
-std::string ErrorOf(std::string_view text, std::map<std::string, std::string> vars = {{"speed", "1"}}) {
+std::string ErrorOf(std::string_view text,
+                    std::map<std::string, std::string> vars = {{"speed", "1"}}) {
   try {
     ParseProfile(text, "p.toml", vars);
   } catch (const ProfileError& e) {
@@ -103,10 +104,10 @@ TEST(ProfileTest, BackoffDoublesUpToTheMaximum) {
   EXPECT_DOUBLE_EQ(RestartDelay(sim, true, 3), 1.0);
   EXPECT_DOUBLE_EQ(RestartDelay(sim, true, 10), 1.0);
   EXPECT_DOUBLE_EQ(RestartDelay(sim, false, 0), 0.25);  // "always" restarts a clean exit too
-  const ProcessSpec& logger = p.processes[0];             // "on-failure"
+  const ProcessSpec& logger = p.processes[0];           // "on-failure"
   EXPECT_LT(RestartDelay(logger, false, 0), 0);
   EXPECT_DOUBLE_EQ(RestartDelay(logger, true, 1), 0.5);
-  EXPECT_LT(RestartDelay(p.processes[2], true, 1), 0);    // "no"
+  EXPECT_LT(RestartDelay(p.processes[2], true, 1), 0);  // "no"
 }
 
 TEST(ProfileTest, ErrorsNameTheKey) {
@@ -114,7 +115,8 @@ TEST(ProfileTest, ErrorsNameTheKey) {
   EXPECT_THAT(ErrorOf("[[process]]\nname = \"a\"\n"), ::testing::HasSubstr("process[0].command"));
   EXPECT_THAT(ErrorOf("[[process]]\nname = \"a\"\ncommand = [\"x\"]\nrestart = \"sometimes\"\n"),
               ::testing::HasSubstr("process[0].restart"));
-  EXPECT_THAT(ErrorOf("[[process]]\nname = \"a\"\ncommand = [\"x\"]\n[[process]]\nname = \"a\"\ncommand = [\"y\"]\n"),
+  EXPECT_THAT(ErrorOf("[[process]]\nname = \"a\"\ncommand = [\"x\"]\n[[process]]\nname = "
+                      "\"a\"\ncommand = [\"y\"]\n"),
               ::testing::HasSubstr("duplicate name"));
   EXPECT_THAT(ErrorOf("description = \"x\"\n"), ::testing::HasSubstr("process: missing"));
   EXPECT_THAT(ErrorOf("[[process]]\nname = \"a\"\ncommand = [\"x\"]\nbackoff_max = -1\n"),

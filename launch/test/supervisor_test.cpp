@@ -35,18 +35,19 @@ struct Lines {
 
 Profile ProfileOf(const std::string& toml) { return ParseProfile(toml, "test.toml", {}); }
 
-constexpr const char* kLooper =
-    "trap 'echo stopped; exit 0' INT; while true; do sleep 0.02; done";
+constexpr const char* kLooper = "trap 'echo stopped; exit 0' INT; while true; do sleep 0.02; done";
 
 TEST(SupervisorTest, AProcessWithExitStopsAllEndsTheLaunchAndTheRestStopInOrder) {
   const Profile p = ProfileOf(std::string(R"(
 [[process]]
 name = "logger"
-command = ["sh", "-c", ")") + kLooper + R"("]
+command = ["sh", "-c", ")") + kLooper +
+                              R"("]
 stop_last = true
 [[process]]
 name = "pub"
-command = ["sh", "-c", ")" + kLooper + R"("]
+command = ["sh", "-c", ")" + kLooper +
+                              R"("]
 [[process]]
 name = "script"
 command = ["sh", "-c", "sleep 0.3; echo done"]
@@ -54,7 +55,9 @@ exit_stops_all = true
 restart = "no"
 )");
   Lines out;
-  EXPECT_EQ(Supervise(p, {}, [] { return 0; }, out.Sink()), 0);
+  EXPECT_EQ(Supervise(
+                p, {}, [] { return 0; }, out.Sink()),
+            0);
   EXPECT_EQ(out.Count("[script] done"), 1);
   EXPECT_EQ(out.Count("script finished: stopping the launch"), 1);
   ASSERT_LT(out.IndexOf("[pub] stopped"), out.all.size());
@@ -72,7 +75,8 @@ backoff_max = 0.2
 )");
   Lines out;
   const double t0 = Now();
-  Supervise(p, {}, [&] { return Now() - t0 > 1.0 ? 2 : 0; }, out.Sink());
+  Supervise(
+      p, {}, [&] { return Now() - t0 > 1.0 ? 2 : 0; }, out.Sink());
   EXPECT_GE(out.Count("crasher exited with code 3"), 3);  // 0.1 + 0.2 + 0.2 + ... in 1 s
   EXPECT_LE(out.Count("crasher exited with code 3"), 8);
   EXPECT_EQ(out.Count("restarting crasher in 0.1"), 1);
@@ -98,9 +102,12 @@ lcm_url = false
 restart = "no"
 )");
   Lines out;
-  const LaunchBus bus{.lcm_url = "udpm://239.255.76.67:7667?ttl=0", .robot = "a",
-                      .key_path = "/k.key", .auth = "required"};
-  Supervise(p, bus, [] { return 0; }, out.Sink());
+  const LaunchBus bus{.lcm_url = "udpm://239.255.76.67:7667?ttl=0",
+                      .robot = "a",
+                      .key_path = "/k.key",
+                      .auth = "required"};
+  Supervise(
+      p, bus, [] { return 0; }, out.Sink());
   EXPECT_EQ(out.Count("[with] args --lcm-url udpm://239.255.76.67:7667?ttl=0 --robot a"), 1);
   EXPECT_EQ(out.Count("[with] args --lcm-url udpm://239.255.76.67:7667?ttl=0 --robot a --key"), 0);
   EXPECT_EQ(out.Count("[signer] args --lcm-url udpm://239.255.76.67:7667?ttl=0 --robot a --key "

@@ -2,9 +2,9 @@
 
 #include "launch/twin_compare.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace hexapod::launch {
 namespace {

@@ -48,8 +48,8 @@ void ReplayFile(benchmark::State& state, const std::string& path) {
 void BM_ReplayLockstepRun(benchmark::State& state) {
   testing::TempDir dir;
   const std::string path = dir.File("run.lcmlog");
-  testing::WriteLog(path, testing::RecordRun(Robot(), /*lockstep=*/true,
-                                             static_cast<int>(state.range(0))));
+  testing::WriteLog(
+      path, testing::RecordRun(Robot(), /*lockstep=*/true, static_cast<int>(state.range(0))));
   ReplayFile(state, path);
 }
 BENCHMARK(BM_ReplayLockstepRun)->Arg(3000)->Unit(benchmark::kMillisecond);
@@ -67,8 +67,9 @@ void RegisterLogs() {
     }
   }
   for (const std::string& p : paths) {
-    benchmark::RegisterBenchmark(("BM_ReplayLog/" + std::filesystem::path(p).stem().string()).c_str(),
-                                 [p](benchmark::State& s) { ReplayFile(s, p); })
+    benchmark::RegisterBenchmark(
+        ("BM_ReplayLog/" + std::filesystem::path(p).stem().string()).c_str(),
+        [p](benchmark::State& s) { ReplayFile(s, p); })
         ->Unit(benchmark::kMillisecond);
   }
 }

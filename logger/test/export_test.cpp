@@ -2,7 +2,6 @@
 // name, arrays flattened with indices; damaged logs and unknown channels give clear errors.
 
 #include "logger/export.h"
-#include "logger/log_files.h"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "bus/channels.h"
+#include "logger/log_files.h"
 #include "logger/message_fields.h"
 #include "logger/test/log_test_util.h"
 
@@ -98,12 +98,11 @@ TEST_F(ExportTest, JsonLinesHoldChannelLogTimeAndEveryFieldByName) {
     const joint_cmd_t cmd = Command(t);
     std::vector<std::string> keys;
     for (const auto& item : j.items()) keys.push_back(item.key());
-    EXPECT_EQ(keys, (std::vector<std::string>{"channel", "log_utime", "utime", "controller_id", "tick",
-                                              "period_s", "teleop_seq", "teleop_utime",
-                                              "teleop_sender", "state_tick", "sim_state_seq",
-                                              "hw_state_seq", "position", "torque_enable",
-                                              "auth_key_id", "auth_epoch", "auth_counter",
-                                              "auth_tag"}));
+    EXPECT_EQ(keys, (std::vector<std::string>{
+                        "channel", "log_utime", "utime", "controller_id", "tick", "period_s",
+                        "teleop_seq", "teleop_utime", "teleop_sender", "state_tick",
+                        "sim_state_seq", "hw_state_seq", "position", "torque_enable", "auth_key_id",
+                        "auth_epoch", "auth_counter", "auth_tag"}));
     EXPECT_EQ(j["channel"], channels::kJointCmd);
     EXPECT_EQ(j["log_utime"], 100 + t);
     EXPECT_EQ(j["tick"], t);
@@ -142,11 +141,12 @@ TEST_F(ExportTest, CsvFlattensArraysWithIndices) {
   const auto lines = Lines(Export(channels::kJointCmd, ExportFormat::kCsv));
   ASSERT_EQ(lines.size(), 4u);
   // The sender holds a comma and quotes: quoted CSV; check the header and numbers only.
-  EXPECT_EQ(lines[0].rfind("channel,log_utime,utime,controller_id,tick,period_s,teleop_seq,teleop_utime,"
-                           "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_0,"
-                           "position_1,",
-                           0),
-            0u)
+  EXPECT_EQ(
+      lines[0].rfind("channel,log_utime,utime,controller_id,tick,period_s,teleop_seq,teleop_utime,"
+                     "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_0,"
+                     "position_1,",
+                     0),
+      0u)
       << lines[0];
   EXPECT_NE(lines[0].find(",position_17,torque_enable,auth_key_id,auth_epoch,auth_counter,"
                           "auth_tag_0,"),

@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "bus/channels.h"
-#include "logger/log_reader.h"
 #include "logger/log_files.h"
+#include "logger/log_reader.h"
 #include "logger/test/log_test_util.h"
 
 namespace hexapod::logger {
@@ -57,7 +57,8 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
   bytes[flip_at] ^= 0x01;
   testing::WriteBytes(dir.File("flipped.lcmlog"), bytes);
   RobotDescription robot = robot_;
-  const RecordedSettings settings = RecordedConfig(LoadLog(dir.File("flipped.lcmlog")).input, &robot, 0);
+  const RecordedSettings settings =
+      RecordedConfig(LoadLog(dir.File("flipped.lcmlog")).input, &robot, 0);
   const ReplayResult r = ReplayLog(LoadLog(dir.File("flipped.lcmlog")), robot, settings.config, {});
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.diverged, 1);
@@ -104,7 +105,8 @@ TEST(GoldenLogNegativeTest, ChangedGaitParameterIsADivergence) {
   RobotDescription slower = robot;
   slower.gait.k_max = 12;
   EXPECT_FALSE(
-      ReplayLog(LoadLog(kData + "walk_straight.lcmlog"), slower, DefaultReplayConfig(slower), {}).ok());
+      ReplayLog(LoadLog(kData + "walk_straight.lcmlog"), slower, DefaultReplayConfig(slower), {})
+          .ok());
 }
 
 TEST(GoldenLogNegativeTest, TheRecordedRunsDoWhatTheirNamesSay) {

@@ -2,8 +2,6 @@
 // in-process), the gnuplot scripts (axes with units), and real PNGs from gnuplot. The PNGs
 // stay in <build>/tests/plot_test_out for a look.
 
-#include "logger/gnuplot.h"
-#include "logger/log_files.h"
 #include "logger/plot.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +12,8 @@
 #include "bus/channels.h"
 #include "gait_controller/controller_lcm.h"
 #include "hexapod/sim_truth_t.hpp"
+#include "logger/gnuplot.h"
+#include "logger/log_files.h"
 #include "logger/test/log_test_util.h"
 
 namespace hexapod::logger {

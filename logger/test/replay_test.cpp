@@ -3,11 +3,10 @@
 // wall-clock style. These are tests of the replay logic; the golden logs recorded from the
 // real processes are replayed by tests/data (see logger/README.md).
 
-#include "logger/log_files.h"
-
 #include <gtest/gtest.h>
 
 #include "bus/channels.h"
+#include "logger/log_files.h"
 #include "logger/log_reader.h"
 #include "logger/test/controller_run.h"
 #include "logger/test/log_test_util.h"
@@ -188,7 +187,8 @@ TEST(ReplayStartupTest, StartFromRestAfterTheStartupWindowIsReproduced) {
   EXPECT_TRUE(r.ok()) << FormatReplay(r);
   EXPECT_EQ(r.startup_ticks, config.startup_window_ticks);
   config.auto_stand = false;
-  EXPECT_FALSE(ReplayLog(LoadLog(dir.File("rest.lcmlog")), robot, config, {}).ok()) << "config matters";
+  EXPECT_FALSE(ReplayLog(LoadLog(dir.File("rest.lcmlog")), robot, config, {}).ok())
+      << "config matters";
 }
 
 }  // namespace

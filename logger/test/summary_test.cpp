@@ -1,7 +1,6 @@
 // Tests logger/summary.cpp: counts, rates, gaps and missing sequence numbers per channel and
 // per sender; unknown channels, self-test events and damage are reported.
 
-#include "logger/log_files.h"
 #include "logger/summary.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +8,7 @@
 #include "bus/channels.h"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
+#include "logger/log_files.h"
 #include "logger/test/log_test_util.h"
 
 namespace hexapod::logger {

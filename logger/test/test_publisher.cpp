@@ -12,8 +12,8 @@
 #include <memory>
 #include <thread>
 
-#include "bus/flags.h"
 #include "bus/channels.h"
+#include "bus/flags.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/joint_state_t.hpp"
 
@@ -25,8 +25,10 @@ int main(int argc, char** argv) {
   int64_t signal_after = -1;
   std::string url;
   std::string signal_name = "INT";
-  app.add_option("--count", count, "Messages to publish")->check(hexapod::bus::FiniteRange(1e-9, 1e9));
-  app.add_option("--rate", rate_hz, "Hz; 0 = as fast as possible")->check(hexapod::bus::FiniteRange(0.0, 1e9));
+  app.add_option("--count", count, "Messages to publish")
+      ->check(hexapod::bus::FiniteRange(1e-9, 1e9));
+  app.add_option("--rate", rate_hz, "Hz; 0 = as fast as possible")
+      ->check(hexapod::bus::FiniteRange(0.0, 1e9));
   app.add_option("--signal-pid", signal_pid,
                  "Process to send the signal to (negative: a process group)");
   app.add_option("--signal-after", signal_after, "Send it after this many messages");

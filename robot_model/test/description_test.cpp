@@ -3,11 +3,11 @@
 
 #include "robot_model/description.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
 
 namespace hexapod {
 namespace {
@@ -20,7 +20,8 @@ std::string ShippedText() {
 }
 
 // Replaces the first line that starts with `start` by `replacement` (or deletes it).
-std::string WithLine(const std::string& text, const std::string& start, const std::string& replacement) {
+std::string WithLine(const std::string& text, const std::string& start,
+                     const std::string& replacement) {
   const size_t pos = text.find("\n" + start);
   EXPECT_NE(pos, std::string::npos) << "no line starts with " << start << " in the shipped file";
   if (pos == std::string::npos) return text;
@@ -42,8 +43,8 @@ TEST(DescriptionTest, ShippedFileLoads) {
   EXPECT_EQ(d.name, "TigerBug");
   EXPECT_DOUBLE_EQ(d.L(1), 0.100);
   EXPECT_DOUBLE_EQ(d.L(6), 0.015);
-  EXPECT_DOUBLE_EQ(d.gait.stride_m, 0.04);        // the paper's best stride
-  EXPECT_DOUBLE_EQ(d.gait.foot_height_m, 0.0175); // and foot height
+  EXPECT_DOUBLE_EQ(d.gait.stride_m, 0.04);         // the paper's best stride
+  EXPECT_DOUBLE_EQ(d.gait.foot_height_m, 0.0175);  // and foot height
   EXPECT_EQ(d.gait.k_max, 10);
   EXPECT_EQ(d.servo.ticks_per_revolution, 4096);
   EXPECT_NEAR(d.servo.ResolutionRad(), 0.0015340, 1e-7);

@@ -3,11 +3,11 @@
 
 #include "robot_model/kinematics.h"
 
-#include <cmath>
-#include <numbers>
-
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <numbers>
 
 namespace hexapod {
 namespace {
@@ -19,10 +19,12 @@ const RobotDescription& Robot() {
 
 rc::Gen<JointVector> GenWithinLimits(const LegKinematics& leg) {
   auto gen = [](double lo, double hi) {
-    return rc::gen::map(rc::gen::inRange(0, 1000001), [lo, hi](int i) { return lo + (hi - lo) * i / 1e6; });
+    return rc::gen::map(rc::gen::inRange(0, 1000001),
+                        [lo, hi](int i) { return lo + (hi - lo) * i / 1e6; });
   };
   return rc::gen::apply([](double a, double b, double c) { return JointVector(a, b, c); },
-                        gen(leg.joint_min()[0], leg.joint_max()[0]), gen(leg.joint_min()[1], leg.joint_max()[1]),
+                        gen(leg.joint_min()[0], leg.joint_max()[0]),
+                        gen(leg.joint_min()[1], leg.joint_max()[1]),
                         gen(leg.joint_min()[2], leg.joint_max()[2]));
 }
 
@@ -77,12 +79,15 @@ TEST(KinematicsTest, PrintedLastRowTurnsTheFootFrameByTwiceTheHipAngle) {
   LegKinematics leg(Robot(), 2);
   for (double t1 : {-0.6, -0.2, 0.3, 0.7}) {
     Eigen::Matrix3d r = leg.FootFrame(JointVector(t1, 0.3, -0.2), /*as_printed=*/true).linear();
-    Eigen::Matrix3d expected = Eigen::AngleAxisd(2 * t1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    Eigen::Matrix3d expected =
+        Eigen::AngleAxisd(2 * t1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     EXPECT_LT((r - expected).norm(), 1e-12) << "t1=" << t1;
     EXPECT_GT((r - Eigen::Matrix3d::Identity()).norm(), 0.1);
   }
   // At Theta1 = 0 the printed row happens to be right.
-  EXPECT_LT((leg.FootFrame(JointVector(0, 0.3, -0.2), true).linear() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_LT((leg.FootFrame(JointVector(0, 0.3, -0.2), true).linear() - Eigen::Matrix3d::Identity())
+                .norm(),
+            1e-12);
 }
 
 RC_GTEST_PROP(KinematicsProp, JacobianMatchesFiniteDifferences, ()) {

@@ -193,8 +193,8 @@ uint8_t EmulatedServo::Write(uint16_t address, std::span<const uint8_t> data) {
   return 0;
 }
 
-EmulatedServos::EmulatedServos(const std::vector<uint8_t>& ids, const ServoModel& model, int64_t now_us,
-                         const std::vector<int>& initial_ticks) {
+EmulatedServos::EmulatedServos(const std::vector<uint8_t>& ids, const ServoModel& model,
+                               int64_t now_us, const std::vector<int>& initial_ticks) {
   if (!initial_ticks.empty() && initial_ticks.size() != ids.size()) {
     Demand("initial_ticks must be empty or one per id");
   }
@@ -252,7 +252,7 @@ dxl::Bytes EmulatedServos::Receive(std::span<const uint8_t> bytes, int64_t now_u
 }
 
 void EmulatedServos::Reply(size_t i, uint8_t error, std::span<const uint8_t> data, int64_t,
-                        dxl::Bytes* out) {
+                           dxl::Bytes* out) {
   dxl::Bytes packet = dxl::BuildStatus(servos_[i].id(), error | servos_[i].StatusErrorBits(), data);
   Faults& f = faults_[i];
   if (f.bad_crc != 0) {

@@ -94,7 +94,7 @@ class EmulatedServos {
   /// Servos with `ids` (each 0..252, unique), all at `model.initial_ticks` (or the
   /// per-servo `initial_ticks` when given, same length as `ids`).
   EmulatedServos(const std::vector<uint8_t>& ids, const ServoModel& model, int64_t now_us,
-              const std::vector<int>& initial_ticks = {});
+                 const std::vector<int>& initial_ticks = {});
 
   /// Takes the bytes the controller sent; returns everything the servos answer, in order.
   dxl::Bytes Receive(std::span<const uint8_t> bytes, int64_t now_us);

@@ -46,7 +46,8 @@ class DriverTest : public ::testing::Test {
       : config_(config), cal_(std::move(cal)) {}
 
   void SetUp() override {
-    emu_ = std::make_unique<emu::EmulatedServos>(Cal().Ids(), emu::ServoModel{}, now_, StartTicks());
+    emu_ =
+        std::make_unique<emu::EmulatedServos>(Cal().Ids(), emu::ServoModel{}, now_, StartTicks());
     bus_ = std::make_unique<emu::InMemoryBus>(emu_.get(), &now_, 1000000);
     BusTiming timing;
     timing.margin_us = 2000;

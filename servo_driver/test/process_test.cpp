@@ -187,9 +187,9 @@ TEST_F(ProcessTest, BadFlagsAndBadFilesExitNonZeroWithAClearMessage) {
   std::string out;
   EXPECT_NE(RunCommand({kBin + "/hexapod-servo"}, &out), 0);
   EXPECT_NE(out.find("--port is required"), std::string::npos) << out;
-  EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--timeout-action", "run"},
-                       &out),
-            0);
+  EXPECT_NE(
+      RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--timeout-action", "run"}, &out),
+      0);
   EXPECT_NE(out.find("--timeout-action"), std::string::npos) << out;
   EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--baud", "250000"}, &out),
             0);

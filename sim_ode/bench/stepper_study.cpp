@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
         for (double cfm : cfms)
           for (double erp : erps) {
             char name[64];
-            std::snprintf(name, sizeof name, "quick %4.0fHz it=%d cfm=%.0e erp=%.1f", rate, it,
-                          cfm, erp);
+            std::snprintf(name, sizeof name, "quick %4.0fHz it=%d cfm=%.0e erp=%.1f", rate, it, cfm,
+                          erp);
             add(name, [=](SimConfig& c) {
               c.stepper = Stepper::kQuickStep;
               c.physics_rate_hz = rate;

@@ -19,13 +19,13 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
-#include "tests/support/child_process.h"
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "robot_model/description.h"
+#include "tests/support/child_process.h"
 
 extern char** environ;
 
@@ -225,14 +225,15 @@ TEST(SimLockstepTest, WalksWithTheRealGaitControllerInLockstep) {
   pilot.lcm = lcm.get();
   lcm->subscribe(hexapod::channels::kJointState, &Pilot::OnState, &pilot);
   lcm->subscribe(hexapod::channels::kGaitStatus, &Pilot::OnStatus, &pilot);
-  ChildProcess gait({std::string(HEXAPOD_BIN_DIR) + "/hexapod-gait", "--lcm-url", kUrl, "--lockstep"},
-                    kInheritOutput);
+  ChildProcess gait(
+      {std::string(HEXAPOD_BIN_DIR) + "/hexapod-gait", "--lcm-url", kUrl, "--lockstep"},
+      kInheritOutput);
   // Let the controller subscribe before the simulator publishes its first state.
   for (int i = 0; i < 30; ++i) hexapod::bus::HandleFor(*lcm, 10);
   const std::string summary = TempPath("gait");
-  ChildProcess sim({Bin(), "--lcm-url", kUrl, "--quiet", "--lockstep", "--duration", "12", "--summary",
-                    summary},
-                   kInheritOutput);
+  ChildProcess sim(
+      {Bin(), "--lcm-url", kUrl, "--quiet", "--lockstep", "--duration", "12", "--summary", summary},
+      kInheritOutput);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (sim.Alive() && std::chrono::steady_clock::now() < deadline)
     hexapod::bus::HandleFor(*lcm, 10);

@@ -2,7 +2,6 @@
 // (robot_model/kinematics.h, the function behind `hexapod-kin fk`): joint zero, sign and
 // axes, foot centres, masses, and the standing height.
 
-#include "tests/support/child_process.h"
 #include "sim_ode/sim_model.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +14,7 @@
 #include <string>
 
 #include "robot_model/kinematics.h"
+#include "tests/support/child_process.h"
 
 namespace hexapod::sim {
 namespace {

@@ -160,16 +160,17 @@ std::vector<Check> Compare(const RateResult& r, const RateResult& ref) {
     return static_cast<double>(w.m.touchdown_wait_ticks) / static_cast<double>(w.m.swings);
   };
   return {
-      {"distance/cycle within 3%", rel(f.per_cycle_m, fr.per_cycle_m) <= 0.03 &&
-                                       rel(r.sideways.per_cycle_m, ref.sideways.per_cycle_m) <= 0.03},
-      {"heading within 0.02 rad", std::abs(f.m.heading_change_rad - fr.m.heading_change_rad) <= 0.02},
+      {"distance/cycle within 3%",
+       rel(f.per_cycle_m, fr.per_cycle_m) <= 0.03 &&
+           rel(r.sideways.per_cycle_m, ref.sideways.per_cycle_m) <= 0.03},
+      {"heading within 0.02 rad",
+       std::abs(f.m.heading_change_rad - fr.m.heading_change_rad) <= 0.02},
       {"turn within 3%", rel(TurnPerSwing(r.turn), TurnPerSwing(ref.turn)) <= 0.03},
       {"tilt within 0.01 rad", std::abs(f.m.max_tilt_rad - fr.m.max_tilt_rad) <= 0.01},
-      {"exactly the lifted pair", f.m.not_lifted_pair_ticks == fr.m.not_lifted_pair_ticks &&
-                                      r.sideways.m.not_lifted_pair_ticks ==
-                                          ref.sideways.m.not_lifted_pair_ticks &&
-                                      f.m.link_contact_steps == 0 &&
-                                      r.sideways.m.link_contact_steps == 0},
+      {"exactly the lifted pair",
+       f.m.not_lifted_pair_ticks == fr.m.not_lifted_pair_ticks &&
+           r.sideways.m.not_lifted_pair_ticks == ref.sideways.m.not_lifted_pair_ticks &&
+           f.m.link_contact_steps == 0 && r.sideways.m.link_contact_steps == 0},
       {"slip within 1 mm", std::abs(f.m.foot_slip_m - fr.m.foot_slip_m) <= 1e-3},
       {"touch-down within 0.5 tick", std::abs(f.landing_ticks - fr.landing_ticks) <= 0.5 &&
                                          std::abs(waits(f) - waits(fr)) <= 0.5},
@@ -200,10 +201,14 @@ int main(int argc, char** argv) {
   }
   const RateResult& ref = results.front();
   std::printf(
-      "| physics | RTF (CPU) | fwd mm/cycle | side mm/cycle | heading mrad | turn mrad/swing | max tilt "
-      "mrad | not exactly lifted | slip mm | landing tick | contact tick | waits/swing | sag mm | jitter um | "
+      "| physics | RTF (CPU) | fwd mm/cycle | side mm/cycle | heading mrad | turn mrad/swing | max "
+      "tilt "
+      "mrad | not exactly lifted | slip mm | landing tick | contact tick | waits/swing | sag mm | "
+      "jitter um | "
       "demo: foot up while standing | meets every tolerance |\n");
-  std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
+  std::printf(
+      "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+      "| ---: | ---: | --- |\n");
   double chosen = ref.rate_hz;
   for (const RateResult& r : results) {
     std::string verdict = &r == &ref ? "reference" : "yes";
@@ -217,17 +222,19 @@ int main(int argc, char** argv) {
     if (all && r.rate_hz < chosen) chosen = r.rate_hz;
     const Walk& f = r.forward;
     std::printf(
-        "| %.0f Hz | %.1f | %.2f | %.2f | %+.1f | %+.2f | %.2f | %lld + %lld | %.3f | %.2f | %.2f | %.2f "
+        "| %.0f Hz | %.1f | %.2f | %.2f | %+.1f | %+.2f | %.2f | %lld + %lld | %.3f | %.2f | %.2f "
+        "| %.2f "
         "| %.3f | %.2f | %lld | %s |\n",
         r.rate_hz, f.m.duration_s / f.cpu_s, 1e3 * f.per_cycle_m, 1e3 * r.sideways.per_cycle_m,
         1e3 * f.m.heading_change_rad, 1e3 * TurnPerSwing(r.turn), 1e3 * f.m.max_tilt_rad,
         static_cast<long long>(f.m.not_lifted_pair_ticks),
         static_cast<long long>(r.sideways.m.not_lifted_pair_ticks), 1e3 * f.m.foot_slip_m,
-        f.landing_ticks, f.contact_ticks, static_cast<double>(f.m.touchdown_wait_ticks) / f.m.swings,
-        1e3 * r.stand.sag_m, 1e6 * r.stand.jitter_m,
-        static_cast<long long>(r.demo.standing_foot_up_ticks), verdict.c_str());
+        f.landing_ticks, f.contact_ticks,
+        static_cast<double>(f.m.touchdown_wait_ticks) / f.m.swings, 1e3 * r.stand.sag_m,
+        1e6 * r.stand.jitter_m, static_cast<long long>(r.demo.standing_foot_up_ticks),
+        verdict.c_str());
   }
-  std::printf("\nlowest rate within every tolerance of the %.0f Hz reference: %.0f Hz\n", ref.rate_hz,
-              chosen);
+  std::printf("\nlowest rate within every tolerance of the %.0f Hz reference: %.0f Hz\n",
+              ref.rate_hz, chosen);
   return 0;
 }

@@ -46,7 +46,8 @@ TEST(AxisFlagTest, MalformedFlagsNameTheFlag) {
   EXPECT_THAT(ErrorOf([] { ParseAxisFlag("Gait.stride=0.02"); }), HasSubstr("not a section.key"));
   EXPECT_THAT(ErrorOf([] { ParseAxisFlag("gait..stride=0.02"); }), HasSubstr("not a section.key"));
   EXPECT_THAT(ErrorOf([] { ParseAxisFlag("gait.stride="); }), HasSubstr("an empty value"));
-  EXPECT_THAT(ErrorOf([] { ParseAxisFlag("gait.stride=0.02,,0.04"); }), HasSubstr("an empty value"));
+  EXPECT_THAT(ErrorOf([] { ParseAxisFlag("gait.stride=0.02,,0.04"); }),
+              HasSubstr("an empty value"));
   EXPECT_THAT(ErrorOf([] { ParseAxisFlag("gait.stride=0.02,"); }), HasSubstr("an empty value"));
 }
 

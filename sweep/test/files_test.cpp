@@ -47,9 +47,9 @@ PointResult Result(size_t index, double distance) {
 }
 
 std::string TempDir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("sweep_files_test_" + std::to_string(::getpid()) + "_" +
-                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path d =
+      fs::temp_directory_path() / ("sweep_files_test_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(d);
   return d.string();
 }

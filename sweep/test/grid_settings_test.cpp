@@ -48,7 +48,9 @@ TEST(GridTest, LastAxisVariesFastest) {
 TEST(GridTest, RefusesEmptyAndHugeGrids) {
   EXPECT_THAT(ErrorOf([] { PointCount({{"a.x", {}}}); }), HasSubstr("'a.x' has no values"));
   const Axis thousand{"a.x", std::vector<std::string>(1000, "1")};
-  EXPECT_THAT(ErrorOf([&] { PointCount({thousand, {"b.y", thousand.values}, {"c.z", {"1", "2"}}}); }),
+  EXPECT_THAT(ErrorOf([&] {
+                PointCount({thousand, {"b.y", thousand.values}, {"c.z", {"1", "2"}}});
+              }),
               HasSubstr("more than"));
 }
 
@@ -93,11 +95,14 @@ TEST(SettingsTest, EditedTomlReadsBackEveryValueExactly) {
 }
 
 TEST(SettingsTest, EachKeyGoesWhereItsNameSays) {
-  const PointConfig c = ApplySettings(
-      Base(), {{"gait.stride", "0.03"}, {"gait.foot_height", "0.0125"}, {"gait.name", "\"tripod\""},
-               {"sim.physics.rate", "250"}, {"servo.position_gain", "30"},
-               {"controller.touchdown_timeout", "0"}, {"controller.recentre", "false"},
-               {"controller.ik_mode", "\"open\""}});
+  const PointConfig c = ApplySettings(Base(), {{"gait.stride", "0.03"},
+                                               {"gait.foot_height", "0.0125"},
+                                               {"gait.name", "\"tripod\""},
+                                               {"sim.physics.rate", "250"},
+                                               {"servo.position_gain", "30"},
+                                               {"controller.touchdown_timeout", "0"},
+                                               {"controller.recentre", "false"},
+                                               {"controller.ik_mode", "\"open\""}});
   EXPECT_EQ(c.robot.gait.stride_m, 0.03);
   EXPECT_EQ(c.robot.gait.foot_height_m, 0.0125);
   EXPECT_EQ(c.robot.gait.name, "tripod");
@@ -117,25 +122,45 @@ TEST(SettingsTest, AnAbsentSimKeyIsAdded) {
 }
 
 TEST(SettingsTest, BadKeysAndValuesAreRefusedByName) {
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"gait.strid", "0.03"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"gait.strid", "0.03"}});
+              }),
               HasSubstr("gait.strid"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"gait.stride", "-0.03"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"gait.stride", "-0.03"}});
+              }),
               HasSubstr("gait.stride"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"gait.k_max", "2.5"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"gait.k_max", "2.5"}});
+              }),
               HasSubstr("gait.k_max"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"gait.name", "\"hop\""}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"gait.name", "\"hop\""}});
+              }),
               HasSubstr("gait.name"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"sim.physics.rat", "100"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"sim.physics.rat", "100"}});
+              }),
               HasSubstr("sim.physics.rat"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"sim.physics.rate", "1"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"sim.physics.rate", "1"}});
+              }),
               HasSubstr("sim.physics.rate"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"gait.stride.x", "1"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"gait.stride.x", "1"}});
+              }),
               HasSubstr("gait.stride is not a table"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"controller.deadband", "1"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"controller.deadband", "1"}});
+              }),
               HasSubstr("controller.deadband"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"controller.recentre", "1"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"controller.recentre", "1"}});
+              }),
               HasSubstr("controller.recentre"));
-  EXPECT_THAT(ErrorOf([] { ApplySettings(Base(), {{"controller.touchdown_timeout", "nan"}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ApplySettings(Base(), {{"controller.touchdown_timeout", "nan"}});
+              }),
               HasSubstr("controller.touchdown_timeout"));
 }
 

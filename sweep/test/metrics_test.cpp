@@ -39,7 +39,8 @@ TEST(FootSlipTest, RollingIsNoSlide) {
   FootSlipTracker t(r);
   for (int i = 0; i <= 10; ++i) {
     const double angle = 0.05 * i;
-    t.Sample(0, true, {r * angle, 0, r}, Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())));
+    t.Sample(0, true, {r * angle, 0, r},
+             Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())));
   }
   EXPECT_LT(t.max_stance_slide_m(), 1e-6);
 }

@@ -31,7 +31,8 @@ TEST(CommandScriptTest, ValuesHoldUntilChanged) {
 8.0 sit
 9.0 end
 10.0 walk vx=1   # never read
-)", "s.txt");
+)",
+                              "s.txt");
   ASSERT_EQ(s.steps.size(), 8u);
   EXPECT_TRUE(s.has_end);
   EXPECT_EQ(s.end_s, 9.0);

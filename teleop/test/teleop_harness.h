@@ -21,11 +21,11 @@
 #include <thread>
 #include <vector>
 
-#include "tests/support/child_process.h"
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
 #include "hexapod/gamepad_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
+#include "tests/support/child_process.h"
 
 extern char** environ;
 

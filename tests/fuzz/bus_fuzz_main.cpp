@@ -10,12 +10,11 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bus/auth.h"
 #include "bus/channels.h"
@@ -99,7 +98,8 @@ std::vector<uint8_t> ValidSample(const std::string& channel, const std::string& 
 int Run(const Options& opt) {
   const RobotDescription robot = LoadRobotDescription(opt.config);
   std::optional<bus::Signer> signer;
-  if (!opt.key_path.empty()) signer.emplace(bus::AuthKey::Load(opt.key_path), bus::WallTimeMicros());
+  if (!opt.key_path.empty())
+    signer.emplace(bus::AuthKey::Load(opt.key_path), bus::WallTimeMicros());
   const std::vector<uint8_t> valid = ValidSample(opt.channel, opt.sender, signer);
   if (valid.empty()) {
     std::fprintf(stderr, "hexapod-bus-fuzz: no message type is published on %s\n",
@@ -136,7 +136,8 @@ int Run(const Options& opt) {
       while (bus::HandleFor(*lcm, 0)) {
       }
       // Pace: message k is due at t0 + k / rate.
-      const int64_t due = t0 + static_cast<int64_t>(static_cast<double>(sent + 1) / opt.rate_hz * 1e6);
+      const int64_t due =
+          t0 + static_cast<int64_t>(static_cast<double>(sent + 1) / opt.rate_hz * 1e6);
       const int64_t now = bus::MonotonicMicros();
       if (due > now) std::this_thread::sleep_for(std::chrono::microseconds(due - now));
     }

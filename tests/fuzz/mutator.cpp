@@ -27,13 +27,20 @@ uint32_t BitsOf(float v) {
 
 const char* MutationName(Mutation m) {
   switch (m) {
-    case Mutation::kBoundary: return "boundary";
-    case Mutation::kTruncate: return "truncate";
-    case Mutation::kBitFlip: return "bit_flip";
-    case Mutation::kNonFinite: return "non_finite";
-    case Mutation::kFingerprint: return "fingerprint";
-    case Mutation::kRandom: return "random";
-    case Mutation::kTrailing: return "trailing";
+    case Mutation::kBoundary:
+      return "boundary";
+    case Mutation::kTruncate:
+      return "truncate";
+    case Mutation::kBitFlip:
+      return "bit_flip";
+    case Mutation::kNonFinite:
+      return "non_finite";
+    case Mutation::kFingerprint:
+      return "fingerprint";
+    case Mutation::kRandom:
+      return "random";
+    case Mutation::kTrailing:
+      return "trailing";
   }
   return "?";
 }
@@ -53,7 +60,8 @@ std::vector<std::vector<uint8_t>> BoundarySweep(const std::vector<uint8_t>& vali
   return out;
 }
 
-Mutator::Mutator(std::vector<uint8_t> valid, uint64_t seed) : valid_(std::move(valid)), rng_(seed) {}
+Mutator::Mutator(std::vector<uint8_t> valid, uint64_t seed)
+    : valid_(std::move(valid)), rng_(seed) {}
 
 std::vector<uint8_t> Mutator::Next(Mutation* kind) {
   *kind = static_cast<Mutation>(std::uniform_int_distribution<int>(0, kNumMutations - 1)(rng_));
@@ -62,7 +70,9 @@ std::vector<uint8_t> Mutator::Next(Mutation* kind) {
 
 std::vector<uint8_t> Mutator::Mutate(Mutation kind) {
   auto pick = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng_); };
-  auto byte = [&] { return static_cast<uint8_t>(std::uniform_int_distribution<int>(0, 255)(rng_)); };
+  auto byte = [&] {
+    return static_cast<uint8_t>(std::uniform_int_distribution<int>(0, 255)(rng_));
+  };
   std::vector<uint8_t> m = valid_;
   const size_t n = m.size();
   switch (kind) {

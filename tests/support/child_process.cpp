@@ -84,7 +84,8 @@ std::string NewTempDir() {
 
 }  // namespace
 
-ChildProcess::ChildProcess(std::vector<std::string> argv) : ChildProcess(std::move(argv), Options{}) {}
+ChildProcess::ChildProcess(std::vector<std::string> argv)
+    : ChildProcess(std::move(argv), Options{}) {}
 
 ChildProcess::ChildProcess(std::vector<std::string> argv, Options options) {
   if (options.capture) {

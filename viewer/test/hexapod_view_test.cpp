@@ -35,7 +35,6 @@ namespace fs = std::filesystem;
 const std::string kView = std::string(HEXAPOD_BIN_DIR) + "/hexapod-view";
 const std::string kUrl = "udpm://239.255.76.67:7667?ttl=0";
 
-
 std::string Slurp(const std::string& path) {
   std::ifstream f(path);
   std::stringstream s;
@@ -59,7 +58,8 @@ const char* const kNoThirdPartyLeaks = "ASAN_OPTIONS=detect_leaks=0:abort_on_err
 
 // Runs argv with extra environment entries ("NAME=value"): its exit status and output.
 hexapod::test::RunResult RunProcess(const std::vector<std::string>& argv,
-                                    const std::vector<std::string>& env = {}, double timeout_s = 60) {
+                                    const std::vector<std::string>& env = {},
+                                    double timeout_s = 60) {
   return hexapod::test::Run(argv, timeout_s, env);
 }
 
@@ -210,9 +210,10 @@ TEST(HexapodViewTest, ScreenshotShowsThePublishedPoseAndFollowsIt) {
   // Nothing on the bus: the ground and sky only; --require-robot refuses to write.
   const Image empty = ReadPng(shoot("empty.png", {"--no-overlay"}));
   const std::string refused = (TempDir() / "refused.png").string();
-  const hexapod::test::RunResult r = RunProcess({kView, "--lcm-url", kUrl, "--screenshot", refused, "--after", "0.3",
-                               "--require-robot", "--width", "64", "--height", "64"},
-                              env);
+  const hexapod::test::RunResult r =
+      RunProcess({kView, "--lcm-url", kUrl, "--screenshot", refused, "--after", "0.3",
+                  "--require-robot", "--width", "64", "--height", "64"},
+                 env);
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_FALSE(fs::exists(refused));
 
@@ -272,9 +273,10 @@ TEST(HexapodViewTest, GarbageOnTheBusIsCountedAndNeverDrawn) {
     }
   });
   const std::string path = (TempDir() / "garbage.png").string();
-  const hexapod::test::RunResult r = RunProcess({kView, "--lcm-url", kUrl, "--screenshot", path, "--after", "1.0",
-                               "--require-robot", "--width", "320", "--height", "240"},
-                              {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
+  const hexapod::test::RunResult r =
+      RunProcess({kView, "--lcm-url", kUrl, "--screenshot", path, "--after", "1.0",
+                  "--require-robot", "--width", "320", "--height", "240"},
+                 {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
   stop = true;
   pub.join();
   ASSERT_EQ(r.status, 0) << r.err;
@@ -290,9 +292,10 @@ TEST(HexapodViewTest, PreviewNeedsNoBus) {
   Xvfb x;
   ASSERT_FALSE(x.display().empty());
   const std::string path = (TempDir() / "preview.png").string();
-  const hexapod::test::RunResult r = RunProcess({kView, "--preview", "combo", "--screenshot", path, "--after", "0",
-                               "--require-robot", "--width", "320", "--height", "240"},
-                              {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
+  const hexapod::test::RunResult r =
+      RunProcess({kView, "--preview", "combo", "--screenshot", path, "--after", "0",
+                  "--require-robot", "--width", "320", "--height", "240"},
+                 {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(DistinctColours(ReadPng(path)), 200);
 }

@@ -3,10 +3,10 @@
 
 #include "tests/fuzz/mutator.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <map>
-
-#include <gtest/gtest.h>
 
 #include "tests/fuzz/command_check.h"
 #include "tests/support/sample_messages.h"
