@@ -60,10 +60,11 @@ void LogSummarizer::Add(const Event& event) {
   }
   internal::ChannelAccumulator& acc = channels_[ev->channel];
   ChannelSummary& s = acc.summary;
+  const bool marker = ev->channel == channels::kLoggerMark;
   if (s.events == 0) {
     s.channel = ev->channel;
     s.first_log_utime = ev->log_utime;
-  } else {
+  } else if (!marker) {  // the stop marker's events are no stream: no gaps, no rate
     const int64_t gap = ev->log_utime - s.last_log_utime;
     acc.gaps.push_back(gap);
     if (gap > s.max_gap_us) {
@@ -74,7 +75,7 @@ void LogSummarizer::Add(const Event& event) {
   ++s.events;
   s.last_log_utime = ev->log_utime;
 
-  if (ev->channel == channels::kLoggerMark) {
+  if (marker) {
     s.type_name = "(stop marker)";  // hexapod-log record's own, raw text
     return;
   }
@@ -96,7 +97,7 @@ void LogSummarizer::Add(const Event& event) {
     auto it = acc.last_seq.find(seq.stream);
     if (it != acc.last_seq.end()) {
       const int64_t step = seq.seq - it->second;
-      if (step > 1) s.dropped += step - 1;
+      if (step > 0) ++acc.steps[step];
       if (step <= 0) ++s.out_of_order;
       it->second = seq.seq;
     } else {
@@ -111,7 +112,16 @@ LogSummary LogSummarizer::Finish() const {
   for (const auto& [name, acc] : channels_) {
     ChannelSummary s = acc.summary;
     s.streams = static_cast<int64_t>(acc.last_seq.size());
-    s.max_gap_at_us -= out.first_log_utime;
+    if (s.max_gap_at_us >= 0) s.max_gap_at_us -= out.first_log_utime;
+    // The usual step: the most frequent one (1 for seq; the publication period in ticks for
+    // a message sent every N ticks). Larger steps are whole multiples of it missing.
+    int64_t usual = 1, most = 0;
+    for (const auto& [step, count] : acc.steps) {
+      if (count > most) usual = step, most = count;
+    }
+    for (const auto& [step, count] : acc.steps) {
+      if (step > usual) s.dropped += count * ((step + usual / 2) / usual - 1);
+    }
     if (!acc.gaps.empty()) {
       std::vector<int64_t> sorted = acc.gaps;
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
@@ -126,6 +136,14 @@ LogSummary LogSummarizer::Finish() const {
   }
   return out;
 }
+
+namespace {
+std::string Fixed2(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+}  // namespace
 
 std::string FormatSummary(const LogSummary& summary) {
   std::string text;
@@ -142,19 +160,23 @@ std::string FormatSummary(const LogSummary& summary) {
                 "long", "seq", "streams", "dropped", "reorder", "bad");
   text += line;
   for (const ChannelSummary& c : summary.channels) {
+    const bool no_gaps = c.max_gap_at_us < 0;  // one event, or the stop marker
     std::snprintf(line, sizeof line,
-                  "%-22s %-15s %8" PRId64 " %9.2f %9s %9s %10s %6" PRId64 " %5s %8" PRId64
+                  "%-22s %-15s %8" PRId64 " %9s %9s %9s %10s %6" PRId64 " %5s %8" PRId64
                   " %6" PRId64 " %8" PRId64 " %7" PRId64 "\n",
                   c.channel.c_str(), c.type_name.empty() ? "(unknown)" : c.type_name.c_str(),
-                  c.events, c.rate_hz, Seconds(c.median_gap_us).c_str(),
-                  Seconds(c.max_gap_us).c_str(), Seconds(c.max_gap_at_us).c_str(), c.long_gaps,
+                  c.events, no_gaps ? "-" : Fixed2(c.rate_hz).c_str(),
+                  no_gaps ? "-" : Seconds(c.median_gap_us).c_str(),
+                  no_gaps ? "-" : Seconds(c.max_gap_us).c_str(),
+                  no_gaps ? "-" : Seconds(c.max_gap_at_us).c_str(), c.long_gaps,
                   c.seq_field.empty() ? "-" : c.seq_field.c_str(), c.streams, c.dropped,
                   c.out_of_order, c.malformed + c.unknown);
     text += line;
   }
   text +=
-      "(rate, gaps: log time; long = gaps over 3x the median; dropped = sequence numbers "
-      "missing per stream; reorder = repeated or backwards; bad = malformed or unknown)\n";
+      "(rate, gaps: log time; long = gaps over 3x the median; dropped = messages missing per "
+      "stream, by its usual step; reorder = repeated or backwards; bad = malformed or "
+      "unknown)\n";
   for (const ChannelSummary& c : summary.channels) {
     if (c.unknown > 0) {
       text += "note: " + c.channel + ": " + std::to_string(c.unknown) +

@@ -20,15 +20,16 @@ struct ChannelSummary {
   int64_t unknown = 0;    // events of no known type
   int64_t first_log_utime = 0;
   int64_t last_log_utime = 0;
-  double rate_hz = 0;         // events per second of log time (0 with fewer than two events)
-  int64_t median_gap_us = 0;  // median time between consecutive events, log time
-  int64_t max_gap_us = 0;     // longest time between consecutive events
-  int64_t max_gap_at_us = 0;  // where it starts, µs after the first event of the log
-  int64_t long_gaps = 0;      // gaps longer than 3 × the median gap
-  std::string seq_field;      // "seq" or "tick": the field used for loss detection, or ""
-  int64_t streams = 0;        // distinct senders (sender or source field; 1 when none)
-  int64_t dropped = 0;        // sequence numbers skipped within a stream
-  int64_t out_of_order = 0;   // repeated or backwards sequence numbers (e.g. a restart)
+  double rate_hz = 0;          // events per second of log time (0 with fewer than two events)
+  int64_t median_gap_us = 0;   // median time between consecutive events, log time
+  int64_t max_gap_us = 0;      // longest time between consecutive events
+  int64_t max_gap_at_us = -1;  // where it starts, µs after the first event of the log; -1: no gap
+  int64_t long_gaps = 0;       // gaps longer than 3 × the median gap
+  std::string seq_field;       // "seq" or "tick": the field used for loss detection, or ""
+  int64_t streams = 0;         // distinct senders (sender or source field; 1 when none)
+  int64_t dropped = 0;         // messages missing within a stream: a step of k times the usual
+                               // step (1, or e.g. 50 ticks for a once-a-second message) is k - 1
+  int64_t out_of_order = 0;    // repeated or backwards sequence numbers (e.g. a restart)
 };
 
 struct LogSummary {
@@ -47,6 +48,7 @@ struct ChannelAccumulator {
   ChannelSummary summary;
   std::vector<int64_t> gaps;
   std::map<std::string, int64_t> last_seq;  // per stream
+  std::map<int64_t, int64_t> steps;         // count of each forward sequence step, all streams
 };
 }  // namespace internal
 

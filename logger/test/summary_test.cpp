@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "bus/channels.h"
+#include "hexapod/gait_config_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "logger/log_files.h"
@@ -81,6 +82,44 @@ TEST(SummaryTest, CountsRatesGapsAndDroppedSequenceNumbers) {
   const std::string text = FormatSummary(s);
   EXPECT_NE(text.find("ELSEWHERE: 1 events of unknown type"), std::string::npos) << text;
   EXPECT_NE(text.find("1 LCM_SELF_TEST events ignored"), std::string::npos) << text;
+}
+
+TEST(SummaryTest, PeriodicMessagesSingleEventsAndTheStopMarkerRaiseNoFalseAlarm) {
+  testing::TempDir dir;
+  std::vector<testing::RawEvent> events;
+  const int64_t t0 = 1700000000000000;
+  // A message sent every 50 ticks (the controller's settings, once a second), one of them
+  // lost (tick 200), and one joint command alone.
+  for (int64_t tick = 0; tick <= 400; tick += 50) {
+    if (tick == 200) continue;
+    gait_config_t m{};
+    m.tick = tick;
+    events.push_back(testing::Encode(t0 + tick * 20000, channels::kGaitConfig, m));
+  }
+  joint_cmd_t cmd{};
+  events.push_back(testing::Encode(t0 + 5, channels::kJointCmd, cmd));
+  events.push_back({t0 + 9000000, channels::kLoggerMark, {'x'}});
+  events.push_back({t0 + 9000001, channels::kLoggerMark, {'y'}});
+  std::sort(events.begin(), events.end(),
+            [](const auto& a, const auto& b) { return a.utime < b.utime; });
+  testing::WriteLog(dir.File("p.lcmlog"), events);
+  const LogSummary s = Summarize(dir.File("p.lcmlog"));
+  const ChannelSummary* config = Find(s, channels::kGaitConfig);
+  ASSERT_NE(config, nullptr);
+  EXPECT_EQ(config->dropped, 1) << "one message of a once-every-50-ticks stream";
+  const ChannelSummary* one = Find(s, channels::kJointCmd);
+  ASSERT_NE(one, nullptr);
+  EXPECT_EQ(one->max_gap_at_us, -1);
+  const ChannelSummary* mark = Find(s, channels::kLoggerMark);
+  ASSERT_NE(mark, nullptr);
+  EXPECT_EQ(mark->rate_hz, 0);
+  const std::string text = FormatSummary(s);
+  std::string joint_line = text.substr(text.find(channels::kJointCmd));
+  joint_line = joint_line.substr(0, joint_line.find('\n'));
+  EXPECT_EQ(joint_line.find("-17"), std::string::npos) << joint_line;  // no epoch-sized time
+  std::string mark_line = text.substr(text.find(channels::kLoggerMark));
+  mark_line = mark_line.substr(0, mark_line.find('\n'));
+  EXPECT_NE(mark_line.find(" - "), std::string::npos) << "no rate for the marker: " << mark_line;
 }
 
 TEST(SummaryTest, MalformedEventsAndDamageAreReported) {
