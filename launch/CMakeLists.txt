@@ -18,6 +18,7 @@ hexapod_data(DESTINATION systemd COMPONENT robot FILES systemd/hexapod.env)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME launch_profile_test SOURCES test/profile_test.cpp LIBS hexapod_launch_core)
+  target_compile_definitions(launch_profile_test PRIVATE HEXAPOD_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles")
   hexapod_add_test(NAME launch_supervisor_core_test SOURCES test/supervisor_test.cpp
                    LIBS hexapod_supervisor)
   hexapod_add_script_test(NAME launch_supervisor_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/supervisor_test.sh TIMEOUT 120)

@@ -37,9 +37,13 @@ int main(int argc, char** argv) {
   std::string profile_arg, profiles_dir = hexapod::DataFile("profiles");
   std::vector<std::string> var_args;
   bool dry_run = false;
-  app.add_option("profile", profile_arg,
-                 "Profile name (sim, robot, station, twin) or path to a .toml file")
+  app.add_option("profile", profile_arg, "Profile name (below) or path to a .toml file")
       ->required();
+  std::string teleop_choice;
+  app.add_option("--teleop", teleop_choice,
+                 "the input of the profile's teleop: gamepad (the profiles' default), keyboard "
+                 "(this terminal) or script=FILE (a command script; with a lockstep simulator "
+                 "it follows the simulator's time)");
   LaunchBus bus;
   hexapod::bus::AddLcmUrlFlag(app, &bus.lcm_url);
   hexapod::bus::AddRobotFlag(app, &bus.robot);
@@ -52,6 +56,11 @@ int main(int argc, char** argv) {
   app.add_option("--profiles-dir", profiles_dir, "Where profile names are looked up")
       ->capture_default_str();
   app.add_flag("--dry-run", dry_run, "Print the commands and exit");
+  std::string profiles_help = "Profiles (in " + profiles_dir + "):";
+  for (const auto& [name, description] : ProfileDescriptions(profiles_dir))
+    profiles_help +=
+        "\n  " + name + std::string(name.size() < 12 ? 12 - name.size() : 1, ' ') + description;
+  app.footer(profiles_help);
   if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
 
   std::map<std::string, std::string> vars;
@@ -69,6 +78,7 @@ int main(int argc, char** argv) {
   Profile profile;
   try {
     profile = LoadProfile(path, vars, {{"data_dir", hexapod::DataDir()}});
+    if (!teleop_choice.empty()) ChooseTeleop(teleop_choice, &profile);
   } catch (const ProfileError& e) {
     std::cerr << "hexapod-launch: " << e.what() << "\n";
     return 2;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -153,6 +154,53 @@ Profile LoadProfile(const std::string& path, const std::map<std::string, std::st
   std::string base = path.substr(path.find_last_of('/') + 1);
   p.name = base.substr(0, base.rfind(".toml"));
   return p;
+}
+
+std::map<std::string, std::string> ProfileDescriptions(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().extension() != ".toml") continue;
+    std::string description;
+    try {
+      description = toml::parse_file(entry.path().string())["description"].value_or(std::string());
+    } catch (const toml::parse_error&) {
+    }
+    out[entry.path().stem().string()] = description;
+  }
+  return out;
+}
+
+void ChooseTeleop(const std::string& choice, Profile* profile) {
+  ProcessSpec* teleop = nullptr;
+  for (ProcessSpec& p : profile->processes)
+    if (p.name == "teleop") teleop = &p;
+  if (!teleop) throw ProfileError("--teleop: profile " + profile->name + " runs no teleop");
+  // The profile's own input flags give way to the choice.
+  std::vector<std::string> cmd;
+  for (size_t i = 0; i < teleop->command.size(); ++i) {
+    const std::string& a = teleop->command[i];
+    if (a == "--keyboard" || a == "--sim-clock") continue;
+    if (a == "--script" || a == "--virtual-gamepad") {
+      ++i;
+      continue;
+    }
+    cmd.push_back(a);
+  }
+  if (choice == "keyboard") {
+    cmd.push_back("--keyboard");
+  } else if (choice.rfind("script=", 0) == 0 && choice.size() > 7) {
+    cmd.push_back("--script");
+    cmd.push_back(choice.substr(7));
+    const bool lockstep =
+        std::any_of(profile->processes.begin(), profile->processes.end(), [](const ProcessSpec& p) {
+          return std::find(p.command.begin(), p.command.end(), "--lockstep") != p.command.end();
+        });
+    if (lockstep) cmd.push_back("--sim-clock");  // a script follows a lockstep simulator
+  } else if (choice != "gamepad") {
+    throw ProfileError("--teleop: '" + choice + "' is none of gamepad, keyboard, script=FILE");
+  }
+  teleop->command = std::move(cmd);
 }
 
 std::vector<size_t> StopOrder(const Profile& profile) {

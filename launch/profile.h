@@ -76,6 +76,14 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
 Profile LoadProfile(const std::string& path, const std::map<std::string, std::string>& vars,
                     const std::map<std::string, std::string>& builtins = {});
 
+/// The profiles in `dir` (*.toml) by name, with their descriptions ("" when unreadable).
+std::map<std::string, std::string> ProfileDescriptions(const std::string& dir);
+
+/// Chooses the input of the profile's process named "teleop" (`hexapod-launch --teleop`):
+/// "gamepad" (as the profile says), "keyboard" or "script=FILE". Throws ProfileError when the
+/// profile has no teleop process or the choice is none of these.
+void ChooseTeleop(const std::string& choice, Profile* profile);
+
 /// The order in which to stop: publishers in reverse start order, then stop_last ones.
 std::vector<size_t> StopOrder(const Profile& profile);
 

@@ -123,5 +123,42 @@ TEST(ProfileTest, ErrorsNameTheKey) {
               ::testing::HasSubstr("process[0].backoff_max"));
 }
 
+TEST(ProfileTest, TeleopChoiceReplacesTheProfilesInput) {
+  Profile p = ParseProfile(R"(
+[[process]]
+name = "sim"
+command = ["hexapod-sim", "--lockstep"]
+[[process]]
+name = "teleop"
+command = ["hexapod-teleop", "--rate", "50"]
+)",
+                           "t.toml", {});
+  Profile keyboard = p;
+  ChooseTeleop("keyboard", &keyboard);
+  EXPECT_THAT(keyboard.processes[1].command,
+              testing::ElementsAre("hexapod-teleop", "--rate", "50", "--keyboard"));
+  Profile script = keyboard;
+  ChooseTeleop("script=/m.txt", &script);  // the keyboard gives way; lockstep: sim clock
+  EXPECT_THAT(
+      script.processes[1].command,
+      testing::ElementsAre("hexapod-teleop", "--rate", "50", "--script", "/m.txt", "--sim-clock"));
+  Profile gamepad = script;
+  ChooseTeleop("gamepad", &gamepad);
+  EXPECT_THAT(gamepad.processes[1].command, testing::ElementsAre("hexapod-teleop", "--rate", "50"));
+  EXPECT_THROW(ChooseTeleop("joystick", &p), ProfileError);
+  EXPECT_THROW(ChooseTeleop("script=", &p), ProfileError);
+  Profile no_teleop =
+      ParseProfile("[[process]]\nname = \"sim\"\ncommand = [\"x\"]\n", "n.toml", {});
+  EXPECT_THROW(ChooseTeleop("keyboard", &no_teleop), ProfileError);
+}
+
+TEST(ProfileTest, EveryShippedProfileIsListedWithItsDescription) {
+  const auto profiles = ProfileDescriptions(HEXAPOD_PROFILES_DIR);
+  for (const char* name : {"robot", "sim", "sim-mission", "station", "twin"}) {
+    ASSERT_EQ(profiles.count(name), 1u) << name;
+    EXPECT_FALSE(profiles.at(name).empty()) << name;
+  }
+}
+
 }  // namespace
 }  // namespace hexapod::launch
