@@ -8,12 +8,11 @@ if ! git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   exit 0
 fi
 command -v clang-format >/dev/null || { echo "FAIL: clang-format is not installed (scripts/install-deps.sh)"; exit 1; }
-bad=()
-while IFS= read -r f; do
-  clang-format --dry-run -Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done < <(git ls-files '*.cpp' '*.h')
-if [ ${#bad[@]} -gt 0 ]; then
-  echo "FAIL: ${#bad[@]} files not formatted (clang-format -i ${bad[*]})"
+report=$(git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run -Werror 2>&1 || true)
+bad=$(printf '%s\n' "$report" | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' | sort -u)
+if [ -n "$bad" ]; then
+  echo "FAIL: $(echo "$bad" | wc -l) files not formatted (clang-format -i $(echo $bad))"
   exit 1
 fi
+printf '%s\n' "$report" | grep -q "error" && { echo "FAIL: clang-format: $report" | head -5; exit 1; }
 echo "PASS: $(git ls-files '*.cpp' '*.h' | wc -l) files formatted"
