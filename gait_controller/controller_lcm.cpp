@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "robot_model/number_text.h"
+
 namespace hexapod::gait {
 namespace {
 
@@ -127,7 +129,7 @@ gait_config_t ConfigMessage(const ControllerConfig& c) {
 bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::string* why) {
   ControllerConfig c = *config;
   if (!(std::isfinite(m.control_rate_hz) && m.control_rate_hz > 0)) {
-    if (why) *why = "control_rate_hz " + std::to_string(m.control_rate_hz);
+    if (why) *why = "control_rate_hz " + NumberText(m.control_rate_hz);
     return false;
   }
   if (m.ik_mode != gait_config_t::IK_CLOSED_LOOP && m.ik_mode != gait_config_t::IK_OPEN_LOOP) {
@@ -138,8 +140,8 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
     // The rate-derived settings (servo step, stand-up ticks) come from the description at
     // the config's rate: build the config at the recorded rate first.
     if (why)
-      *why = "recorded at " + std::to_string(m.control_rate_hz) + " Hz, config built for " +
-             std::to_string(c.core.control_rate_hz) + " Hz";
+      *why = "recorded at " + NumberText(m.control_rate_hz) + " Hz, config built for " +
+             NumberText(c.core.control_rate_hz) + " Hz";
     return false;
   }
   c.core.ik_mode =

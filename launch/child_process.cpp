@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <thread>
 
+#include "robot_model/number_text.h"
+
 namespace hexapod::launch {
 
 double Now() {
@@ -152,7 +154,7 @@ void StopOne(std::vector<Running>& procs, size_t i, const EmitLine& emit) {
       Say(procs[j].spec.name + " " + Describe(status));
     }
     if (r.pid > 0 && Now() > deadline) {
-      Say(r.spec.name + " did not stop within " + std::to_string(r.spec.stop_timeout_s) +
+      Say(r.spec.name + " did not stop within " + hexapod::NumberText(r.spec.stop_timeout_s) +
           " s: SIGKILL");
       kill(-r.pid, SIGKILL);
       int status = 0;

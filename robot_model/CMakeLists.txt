@@ -14,6 +14,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME description_test SOURCES test/description_test.cpp LIBS hexapod_robot)
   hexapod_add_test(NAME kinematics_test SOURCES test/kinematics_test.cpp LIBS hexapod_robot)
   hexapod_add_test(NAME toml_reader_test SOURCES test/toml_reader_test.cpp LIBS hexapod_robot)
+  hexapod_add_test(NAME number_text_test SOURCES test/number_text_test.cpp LIBS hexapod_robot)
 endif()
 
 # hexapod-kin urdf against urdfdom (check_urdf, the C++ parser) and orocos-kdl's FK.

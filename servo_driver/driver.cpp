@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "robot_model/number_text.h"
 #include "servo_driver/driver_internal.h"
 
 namespace hexapod::servo {
@@ -155,8 +156,7 @@ CycleOutput ServoDriver::Cycle(int64_t now_us) {
     status_.torque_enabled = false;
     status_.state = DriverState::kStarting;
     next_retry_us_ = now_us + static_cast<int64_t>(config_.retry_interval_s * 1e6);
-    Event("port lost (" + why + "), retrying every " + std::to_string(config_.retry_interval_s) +
-          " s");
+    Event("port lost (" + why + "), retrying every " + NumberText(config_.retry_interval_s) + " s");
   }
   if (phase_ == Phase::kClosed && now_us >= next_retry_us_) {
     std::string error;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "robot_model/number_text.h"
 #include "servo_driver/driver.h"
 #include "servo_driver/driver_internal.h"
 
@@ -50,7 +51,7 @@ void ServoDriver::Run(int64_t now_us, double dt_s, CycleOutput*) {
   if (!Fresh(now_us)) {
     if (state == DriverState::kRamping || state == DriverState::kTracking) {
       timed_out_ = true;
-      const std::string why = "no command for " + std::to_string(config_.command_timeout_s) + " s";
+      const std::string why = "no command for " + NumberText(config_.command_timeout_s) + " s";
       if (config_.timeout_action == TimeoutAction::kHold) {
         status_.state = DriverState::kHolding;
         Event(why + ": holding the last goal");
@@ -70,7 +71,7 @@ void ServoDriver::Run(int64_t now_us, double dt_s, CycleOutput*) {
     ramp_start_us_ = now_us;
     status_.state = DriverState::kRamping;
     Event(std::string(timed_out_ ? "commands resumed" : "commands arrived") +
-          ": ramping from the held pose over " + std::to_string(config_.ramp_time_s) + " s");
+          ": ramping from the held pose over " + NumberText(config_.ramp_time_s) + " s");
     timed_out_ = false;
   }
   std::array<double, kNumJoints> desired = command_.position;

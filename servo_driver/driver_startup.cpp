@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "robot_model/number_text.h"
 #include "servo_driver/driver.h"
 #include "servo_driver/driver_internal.h"
 
@@ -138,7 +139,7 @@ bool ServoDriver::StartUp(int64_t now_us) {
     status_.state = DriverState::kRamping;
     ramp_start_us_ = now_us;
     Event("torque on; ramping from the present pose to the command over " +
-          std::to_string(config_.ramp_time_s) + " s");
+          NumberText(config_.ramp_time_s) + " s");
   } else {
     status_.state = DriverState::kHolding;
     Event("torque on; holding the present pose until commands arrive");

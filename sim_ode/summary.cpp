@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "robot_model/number_text.h"
+
 namespace hexapod::sim {
 
 double RealTimeFactor(double sim_time_s, double wall_time_s) {
@@ -26,7 +28,7 @@ std::string StartLine(const Simulator& sim, const SimConfig& config, const std::
                 sim.robot().name.c_str(), start.c_str(), 1.0 / sim.physics_step_s(),
                 config.stepper == Stepper::kStep ? "dWorldStep" : "dWorldQuickStep",
                 sim.robot().gait.control_rate_hz, lockstep ? "lockstep" : "free-running",
-                speed > 0 ? std::to_string(speed).c_str() : "max",
+                speed > 0 ? NumberText(speed).c_str() : "max",
                 static_cast<unsigned long long>(config.seed));
   return line;
 }

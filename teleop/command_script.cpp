@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "robot_model/number_text.h"
+
 namespace hexapod::teleop {
 namespace internal {
 
@@ -84,7 +86,7 @@ CommandScript ParseCommandScript(std::string_view text, std::string_view source)
     const double t = p.Number(words[0], "the time");
     if (t < 0) p.Fail("negative time");
     if (t < last_t)
-      p.Fail("time goes backwards (" + std::string(words[0]) + " after " + std::to_string(last_t) +
+      p.Fail("time goes backwards (" + std::string(words[0]) + " after " + NumberText(last_t) +
              ")");
     last_t = t;
     const std::string_view verb = words[1];

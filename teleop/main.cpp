@@ -21,6 +21,7 @@
 #include "bus/flags.h"
 #include "bus/lcm_shell.h"
 #include "robot_model/description.h"
+#include "robot_model/number_text.h"
 #include "teleop/command_script.h"
 #include "teleop/mapping.h"
 #include "teleop/runners.h"
@@ -90,8 +91,8 @@ int Main(int argc, char** argv) {
           "); running with normal scheduling");
   }
   if (!o.quiet)
-    Log("sender '" + o.sender + "', " + std::to_string(o.rate_hz) + " Hz on " +
-        pub.teleop_channel() + (pub.signing() ? ", signed" : ""));
+    Log("sender '" + o.sender + "', " + NumberText(o.rate_hz) + " Hz on " + pub.teleop_channel() +
+        (pub.signing() ? ", signed" : ""));
 
   int rc = 0;
   if (o.keyboard) {
