@@ -92,6 +92,17 @@ void SerialBus::SetLowLatency(int fd) {
 
 bool SerialBus::Open(std::string* error) {
   Close();
+  // LibSerial reports a missing or forbidden device as "Bad file descriptor": say what it is.
+  if (::access(path_.c_str(), R_OK | W_OK) != 0) {
+    const int err = errno;
+    last_error_ =
+        path_ + ": " +
+        (err == ENOENT   ? std::string("no such port (is the USB adapter plugged in?)")
+         : err == EACCES ? std::string("permission denied (add the user to the group dialout)")
+                         : std::string(std::strerror(err)));
+    if (error) *error = last_error_;
+    return false;
+  }
   auto port = std::make_unique<LibSerial::SerialPort>();
   try {
     port->Open(path_);

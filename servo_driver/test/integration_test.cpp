@@ -128,6 +128,14 @@ class PtyIntegrationTest : public ::testing::Test {
   std::vector<std::string> events_;
 };
 
+TEST(SerialBusTest, AMissingPortSaysSo) {
+  SerialBus bus("/dev/hexapod-no-such-port", 1000000);
+  std::string error;
+  EXPECT_FALSE(bus.Open(&error));
+  EXPECT_NE(error.find("no such port"), std::string::npos) << error;
+  EXPECT_EQ(error.find("Bad file descriptor"), std::string::npos) << error;
+}
+
 TEST_F(PtyIntegrationTest, CommandsArriveAsTicksAndFeedbackAsRadians) {
   const auto q = Pose(0.1, 0.35, -0.35);
   const CycleOutput out = Run(1.5, &q);
