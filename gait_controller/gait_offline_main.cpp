@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "bus/flags.h"
+#include "bus/gait_modes.h"
 #include "gait_controller/controller_flags.h"
 #include "gait_controller/script_runner.h"
 
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
         });
     const hexapod::gait_status_t st = controller.Status();
     std::cerr << "hexapod-gait-offline: " << ticks << " ticks at " << cfg.core.control_rate_hz
-              << " Hz, mode " << static_cast<int>(st.mode) << ", saturated joint-ticks "
+              << " Hz, mode " << hexapod::bus::GaitModeName(st.mode) << ", saturated joint-ticks "
               << st.saturation_count << ", rejects " << controller.reject_total() << "\n";
     if (!*out) {
       std::cerr << "hexapod-gait-offline: error writing " << csv_path << "\n";

@@ -1,9 +1,12 @@
 #include "viewer/overlay.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+
+#include "bus/gait_modes.h"
 
 namespace hexapod::viewer {
 namespace {
@@ -32,19 +35,10 @@ Eigen::Vector3d RollPitchYaw(const double (&q)[4]) {
 }
 
 std::string ModeName(int mode) {
-  switch (mode) {
-    case gait_status_t::MODE_RESTING:
-      return "RESTING";
-    case gait_status_t::MODE_STANDING_UP:
-      return "STANDING UP";
-    case gait_status_t::MODE_STANDING:
-      return "STANDING";
-    case gait_status_t::MODE_SITTING_DOWN:
-      return "SITTING DOWN";
-    case gait_status_t::MODE_ESTOP:
-      return "E-STOP";
-  }
-  return "mode " + std::to_string(mode);
+  std::string name = bus::GaitModeName(mode);
+  if (name.rfind("mode ", 0) == 0) return name;
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
 }
 
 std::string LiftedLegs(const int8_t (&lifted)[6]) {
@@ -71,12 +65,20 @@ std::vector<OverlayLine> BuildOverlay(const ViewerState& state, int64_t now_us,
   if (state.joint_cmd()) legend += "green ghost: command";
   if (!legend.empty()) out.push_back({legend, kDim});
 
+  // Time: the simulator's (its joint states' utime), when one runs.
+  if (const auto& sim = state.sim_joints()) {
+    out.push_back({Format("sim time %.2f s", static_cast<double>(sim->utime) * 1e-6), kDim});
+  }
+
   // Gait.
   if (const auto& g = state.gait_status()) {
     const bool fresh = state.Fresh(Channel::kGaitStatus, now_us);
-    std::string line = Format("%s  gait %s  phase %d/%d  k %d/%d%s", ModeName(g->mode).c_str(),
-                              g->gait_name.c_str(), g->phase, g->num_phases, g->k, g->k_max,
-                              g->walking ? "  walking" : "");
+    // The step k of the swing only while one runs (k is -1 or past k_max between swings).
+    const bool in_swing = g->walking && g->k >= 0 && g->k <= g->k_max;
+    const std::string k = in_swing ? Format("  k %d/%d", g->k, g->k_max) : "";
+    std::string line =
+        Format("%s  gait %s  phase %d/%d%s%s", ModeName(g->mode).c_str(), g->gait_name.c_str(),
+               g->phase, g->num_phases, k.c_str(), g->walking ? "  walking" : "");
     out.push_back({line, fresh ? kTitle : kDim});
     out.push_back({"lifted legs: " + LiftedLegs(g->lifted), fresh ? kTitle : kDim});
     out.push_back(

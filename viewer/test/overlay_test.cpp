@@ -41,6 +41,16 @@ TEST(OverlayTest, NamesTheLiftedLegsAndModes) {
   EXPECT_EQ(ModeName(42), "mode 42");
 }
 
+TEST(OverlayTest, ShowsTheSimulatorsTime) {
+  ViewerState s;
+  joint_state_t j{};
+  j.source = joint_state_t::SOURCE_SIM;
+  j.utime = 2'500'000;
+  for (int8_t& v : j.valid) v = 1;
+  s.OnJointState(j, 0);
+  EXPECT_TRUE(Contains(BuildOverlay(s, 0, OverlayContext{}), "sim time 2.50 s"));
+}
+
 TEST(OverlayTest, ShowsGaitPhaseSafetyAndRates) {
   ViewerState s;
   gait_status_t g{};
@@ -57,6 +67,14 @@ TEST(OverlayTest, ShowsGaitPhaseSafetyAndRates) {
   const int64_t now = 49 * 20'000;
   auto lines = BuildOverlay(s, now, OverlayContext{});
   EXPECT_TRUE(Contains(lines, "STANDING  gait pair  phase 2/3  k 4/10  walking"));
+  g.k = -1;  // between swings: no k
+  ASSERT_TRUE(s.OnGaitStatus(g, now));
+  EXPECT_TRUE(
+      Contains(BuildOverlay(s, now, OverlayContext{}), "STANDING  gait pair  phase 2/3  walking"));
+  g.k = 18;
+  ASSERT_TRUE(s.OnGaitStatus(g, now));
+  EXPECT_FALSE(Contains(BuildOverlay(s, now, OverlayContext{}), "k 18/10"));
+  g.k = 4;
   EXPECT_TRUE(Contains(lines, "lifted legs: 3 6"));
   EXPECT_TRUE(Contains(lines, "deadman ok"));
   const OverlayLine* rate = Find(lines, "GAIT_STATUS");
