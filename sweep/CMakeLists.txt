@@ -16,7 +16,7 @@ target_link_libraries(hexapod_sweep PUBLIC hexapod_sim_lcm hexapod_controller_lc
 add_library(hexapod_sweep_files STATIC sweep_dir.cpp)
 target_link_libraries(hexapod_sweep_files PUBLIC hexapod_sweep PRIVATE hexapod_log_files)
 
-add_executable(hexapod-sweep main.cpp local_run.cpp)
+add_executable(hexapod-sweep main.cpp sweep_run.cpp local_run.cpp)
 target_link_libraries(hexapod-sweep PRIVATE hexapod_sweep_files hexapod_bus hexapod_flags)
 install(TARGETS hexapod-sweep COMPONENT sim)
 
