@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "bus/int_arith.h"
 #include "hexapod/joint_state_t.hpp"
 
 namespace hexapod::bus {
@@ -46,7 +47,7 @@ class SimClock {
     run_tick_ = tick;
     run_utime_ = utime;
     if (run_ < kResyncStates) return Offer::kOutOfSequence;
-    start_utime_ = utime - (utime_ - start_utime_);  // elapsed time goes on, never back
+    start_utime_ = SaturatingSub(utime, utime_ - start_utime_);  // elapsed time goes on
     ++resyncs_;
     MoveTo(tick, utime);
     return Offer::kAdvanced;
@@ -65,8 +66,8 @@ class SimClock {
 
  private:
   static bool Follows(int64_t tick0, int64_t utime0, int64_t tick, int64_t utime) {
-    return tick > tick0 && tick - tick0 <= kMaxTickGap && utime > utime0 &&
-           utime - utime0 <= kMaxAdvanceUs;
+    return tick > tick0 && Distance(tick0, tick) <= kMaxTickGap && utime > utime0 &&
+           Distance(utime0, utime) <= kMaxAdvanceUs;
   }
   void MoveTo(int64_t tick, int64_t utime) {
     tick_ = tick;

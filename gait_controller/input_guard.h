@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "bus/int_arith.h"
 #include "gait_controller/controller_config.h"
 #include "gait_controller/controller_io.h"
 
@@ -24,7 +25,9 @@ class SequenceTracker {
   /// Where `seq` stands against the last one recorded (kNext when none is).
   Order Classify(int64_t seq) const {
     if (!seen_ || seq > last_) return Order::kNext;
-    return last_ - seq < kRestartGap ? Order::kOld : Order::kRestarted;
+    // A forged seq may be INT64_MIN: the distance, not last_ - seq.
+    return bus::Distance(seq, last_) < static_cast<uint64_t>(kRestartGap) ? Order::kOld
+                                                                          : Order::kRestarted;
   }
   void Record(int64_t seq) {
     seen_ = true;

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bus/int_arith.h"
+
 namespace hexapod::launch {
 namespace {
 
@@ -31,7 +33,7 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
     first_ = t;
     have_truth_ = true;
   } else {
-    const double dt = (t.utime - last_.utime) * 1e-6;
+    const double dt = static_cast<double>(bus::SaturatingSub(t.utime, last_.utime)) * 1e-6;
     const double step =
         std::hypot(t.position[0] - last_.position[0], t.position[1] - last_.position[1]);
     report_.path_length_m += step;
@@ -41,7 +43,7 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
     }
   }
   last_ = t;
-  report_.duration_s = (t.utime - first_.utime) * 1e-6;
+  report_.duration_s = static_cast<double>(bus::SaturatingSub(t.utime, first_.utime)) * 1e-6;
   report_.distance_m =
       std::hypot(t.position[0] - first_.position[0], t.position[1] - first_.position[1]);
   report_.max_tilt_rad = std::max(report_.max_tilt_rad, Tilt(t.orientation));
@@ -74,7 +76,11 @@ void MissionReporter::OnStatus(const gait_status_t& s) {
 
 void MissionReporter::OnJointCmd(const joint_cmd_t& c) {
   ++report_.joint_cmds;
-  if (last_tick_ >= 0 && c.tick > last_tick_ + 1) report_.tick_gaps += c.tick - last_tick_ - 1;
+  // Forged ticks may be anywhere in the int64 range: the distance, not c.tick - last_tick_.
+  if (last_tick_ >= 0 && c.tick > last_tick_ && bus::Distance(last_tick_, c.tick) > 1) {
+    const uint64_t gap = bus::Distance(last_tick_, c.tick) - 1;
+    report_.tick_gaps += static_cast<int64_t>(std::min<uint64_t>(gap, INT64_MAX / 2));
+  }
   last_tick_ = c.tick;
 }
 

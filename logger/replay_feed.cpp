@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bus/int_arith.h"
+
 namespace hexapod::logger {
 
 ReplayFeeder::ReplayFeeder(const std::vector<LoggedEvent>& events, const ReplayInput& input,
@@ -166,7 +168,7 @@ std::vector<std::string> ReplayFeeder::FeedFor(size_t c) {
 void ReplayFeeder::StartFromRestIfNeeded(size_t c, int startup_window_ticks) {
   if (c != 0 || startup_from_status_ || counts_.states_fed > 0) return;
   const joint_cmd_t& logged = in_.cmds[c].msg;
-  for (int64_t t = logged.tick - startup_window_ticks; t < logged.tick; ++t) {
+  for (int64_t t = bus::SaturatingSub(logged.tick, startup_window_ticks); t < logged.tick; ++t) {
     controller_->Tick(t, logged.utime, -1);
     ++counts_.startup_ticks;
   }

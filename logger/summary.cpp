@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "bus/int_arith.h"
 #include "logger/message_fields.h"
 
 namespace hexapod::logger {
@@ -96,7 +97,7 @@ void LogSummarizer::Add(const Event& event) {
     s.seq_field = seq.seq_field;
     auto it = acc.last_seq.find(seq.stream);
     if (it != acc.last_seq.end()) {
-      const int64_t step = seq.seq - it->second;
+      const int64_t step = bus::SaturatingSub(seq.seq, it->second);  // forged: any value
       if (step > 0) ++acc.steps[step];
       if (step <= 0) ++s.out_of_order;
       it->second = seq.seq;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gait_controller/controller_lcm.h"
+#include "gait_controller/input_guard.h"
 
 namespace hexapod::gait {
 namespace {
@@ -72,6 +73,16 @@ struct Rig {
     c.OnTeleop(Cmd(who, ++seq, vx, mode));
   }
 };
+
+TEST(ControllerTest, SequenceTrackerTakesForgedExtremes) {
+  SequenceTracker t;
+  t.Record(std::numeric_limits<int64_t>::max());
+  // Far behind the last: a restarted sender (last - seq would overflow).
+  EXPECT_EQ(t.Classify(std::numeric_limits<int64_t>::min()), SequenceTracker::Order::kRestarted);
+  EXPECT_EQ(t.Classify(std::numeric_limits<int64_t>::max() - 10), SequenceTracker::Order::kOld);
+  t.Record(std::numeric_limits<int64_t>::min());
+  EXPECT_EQ(t.Classify(0), SequenceTracker::Order::kNext);
+}
 
 TEST(ControllerTest, StartsFromAMeasuredPoseOrAfterTheWindowFromRest) {
   {
