@@ -38,7 +38,8 @@ endforeach()
 
 # Packages: the Debian packages built, extracted into a fresh root and run from there with the
 # trees hidden; a robot-only configure that sees no SDL2, OpenGL, ODE or Java (tests/packaging).
-if(HEXAPOD_BUILD_JAVA)
+# Not in the sanitizer build: its packages would depend on libasan.
+if(HEXAPOD_BUILD_JAVA AND NOT HEXAPOD_SANITIZE)
   hexapod_add_script_test(NAME package_test
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/package_test.sh ${CMAKE_CPACK_COMMAND} TIMEOUT 300)
 endif()

@@ -16,6 +16,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -687,10 +688,15 @@ TEST_F(TeleopProcessTest, NoGamepadSaysSoAndPublishesNeutralDisconnected) {
   ASSERT_FALSE(raw.empty());
   for (const auto& g : raw) EXPECT_FALSE(g.msg.connected);
   for (const auto& r : all) EXPECT_EQ(r.msg.walk_m[0], 0.0);
-  // The fixed rate: 50 Hz over the one second from 0.25 s (45..55 allows scheduling noise).
+  // The fixed rate, 50 Hz: the median interval between the messages' own stamps is 20 ms
+  // (a loaded machine delays a few, which a count in a window would call a slower rate).
   const auto second = Window(all, 0.25, 1.25);
-  EXPECT_GE(second.size(), 45u);
-  EXPECT_LE(second.size(), 55u);
+  ASSERT_GE(second.size(), 20u);
+  std::vector<int64_t> intervals;
+  for (size_t i = 1; i < second.size(); ++i)
+    intervals.push_back(second[i].utime - second[i - 1].utime);
+  std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+  EXPECT_NEAR(intervals[intervals.size() / 2], 20000, 2000);
   EXPECT_EQ(all.back().msg.mode_request, teleop_cmd_t::MODE_RELEASE);  // SIGTERM: goodbye
 }
 
