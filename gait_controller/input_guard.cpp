@@ -55,9 +55,18 @@ std::optional<std::string> JointMeasurementProblem(const JointMeasurement& m) {
   if (m.source != static_cast<int8_t>(JointSource::kSim) &&
       m.source != static_cast<int8_t>(JointSource::kHardware))
     return "joint_state_bad_source";
-  if (!AllFinite(m.position) || !AllFinite(m.velocity) || !AllFinite(m.effort))
-    return "joint_state_non_finite";
-  if (MaxAbs(m.position) > 2 * std::numbers::pi) return "joint_state_out_of_range";
+  // The values of the joints marked valid: a joint not read this cycle carries NaN by the
+  // servo driver's convention, and makes the state incomplete, not malformed.
+  for (int i = 0; i < kNumJoints; ++i) {
+    if (!m.valid[i]) continue;
+    if (!std::isfinite(m.position[i]) || !std::isfinite(m.velocity[i]) ||
+        !std::isfinite(m.effort[i]))
+      return "joint_state_non_finite";
+  }
+  for (int i = 0; i < kNumJoints; ++i) {
+    if (m.valid[i] && std::abs(m.position[i]) > 2 * std::numbers::pi)
+      return "joint_state_out_of_range";
+  }
   return std::nullopt;
 }
 

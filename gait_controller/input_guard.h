@@ -44,8 +44,8 @@ class SequenceTracker {
 
 /// A teleop command's values: sender, seq, finite and sane numbers, a known gait and mode.
 std::optional<std::string> TeleopProblem(const TeleopInput& m, const ControllerConfig& config);
-/// A joint measurement's source and values (finite, |angle| <= 2 pi). Validity per joint
-/// is checked after the sequence (joint_state_incomplete).
+/// A joint measurement's source and the values of its valid joints (finite, |angle| <= 2 pi).
+/// Whether every joint is valid is checked after the sequence (joint_state_incomplete).
 std::optional<std::string> JointMeasurementProblem(const JointMeasurement& m);
 /// An IMU sample's values: finite, a unit quaternion within 0.1.
 std::optional<std::string> ImuProblem(const ImuMeasurement& m);

@@ -330,6 +330,10 @@ TEST(ControllerTest, ValidationCountsEachReason) {
   joint_state_t s = State(1, Robot().home_rad);
   s.position[4] = INFINITY;
   r.c.OnJointState(s);
+  s = State(3, Robot().home_rad);  // a joint not read (NaN, not valid): incomplete, not bad
+  s.position[5] = NAN;
+  s.valid[5] = false;
+  r.c.OnJointState(s);
   s = State(2, Robot().home_rad, 7);
   r.c.OnJointState(s);
   imu_t imu{};
@@ -344,6 +348,7 @@ TEST(ControllerTest, ValidationCountsEachReason) {
   EXPECT_EQ(Rejects(r.c, "teleop_old_seq"), 1);
   EXPECT_EQ(Rejects(r.c, "teleop_malformed"), 1);
   EXPECT_EQ(Rejects(r.c, "joint_state_non_finite"), 1);
+  EXPECT_EQ(Rejects(r.c, "joint_state_incomplete"), 1);
   EXPECT_EQ(Rejects(r.c, "joint_state_bad_source"), 1);
   EXPECT_EQ(Rejects(r.c, "imu_out_of_range"), 1);
   const gait_status_t st = r.c.Status();

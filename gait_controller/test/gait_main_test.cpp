@@ -299,6 +299,7 @@ TEST(GaitMainTest, FloodOfBadMessagesLeavesItRunningCountingAndSafe) {
     joint_state_t s{};
     s.source = joint_state_t::SOURCE_HARDWARE;
     s.seq = 1000 + round;
+    for (auto& v : s.valid) v = 1;  // a NaN in a joint read this cycle
     s.position[3] = NAN;
     b.lcm->publish(channels::kJointState, &s);
     b.Pump(20);
