@@ -64,6 +64,18 @@ class JsonVisitor {
   nlohmann::ordered_json* object_;
 };
 
+// One event as a JSON line: channel, log_utime, then every field by name.
+template <class T>
+std::string JsonLineOf(const Event& ev, const T& msg) {
+  nlohmann::ordered_json object;
+  object["channel"] = ev.channel;
+  object["log_utime"] = ev.log_utime;
+  JsonVisitor visitor(&object);
+  VisitFields(msg, visitor);
+  // Strings from the bus may hold any bytes: invalid UTF-8 becomes U+FFFD.
+  return object.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 using internal::Column;
 
 template <class T>
@@ -173,13 +185,7 @@ std::string ChannelExporter::Scan(const Event& ev) {
   std::string line;
   const DecodeResult result = DecodeAs(type, ev.data, ev.size, [&](const auto& msg) {
     if (format_ == ExportFormat::kJsonl) {
-      nlohmann::ordered_json object;
-      object["channel"] = ev.channel;
-      object["log_utime"] = ev.log_utime;
-      JsonVisitor visitor(&object);
-      VisitFields(msg, visitor);
-      // Strings from the bus may hold any bytes: invalid UTF-8 becomes U+FFFD.
-      line = object.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+      line = JsonLineOf(ev, msg);
     } else {
       ShapeVisitor visitor(&columns_);
       VisitFields(msg, visitor);
@@ -244,6 +250,16 @@ std::vector<std::string> ChannelExporter::Skipped() const {
                     stats_.type_name + " skipped (CSV holds one type)");
   }
   return lines;
+}
+
+std::optional<std::string> JsonLine(const Event& ev) {
+  const std::string type = DetectType(ev.channel, ev.data, ev.size);
+  if (type.empty()) return std::nullopt;
+  std::string line;
+  if (DecodeAs(type, ev.data, ev.size, [&](const auto& msg) { line = JsonLineOf(ev, msg); }) !=
+      DecodeResult::kOk)
+    return std::nullopt;
+  return line;
 }
 
 }  // namespace hexapod::logger

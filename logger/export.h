@@ -39,6 +39,10 @@ struct Column {
 ///   arrays flattened with indices (position_0 .. position_17); variable-length arrays get
 ///   as many columns as their longest instance, shorter ones leave cells empty.
 /// Numbers are written with the shortest text that reads back to the same value.
+/// Any event of a known type as a JSON line (the all-channels export); nothing when it is of
+/// no known type or does not decode.
+std::optional<std::string> JsonLine(const Event& ev);
+
 class ChannelExporter {
  public:
   ChannelExporter(std::string channel, ExportFormat format);

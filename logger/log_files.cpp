@@ -4,6 +4,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "bus/channels.h"
+
 namespace hexapod::logger {
 
 LoadedLog LoadLog(const std::string& path, const std::string& robot) {
@@ -74,6 +76,24 @@ ExportStats ExportChannel(const std::string& path, const std::string& channel, E
   }
   for (const std::string& line : exporter.Skipped()) diagnostics << path << ": " << line << "\n";
   return exporter.stats();
+}
+
+int64_t ExportAllChannels(const std::string& path, std::ostream& out, std::ostream& diagnostics) {
+  LogReader reader(path);
+  int64_t exported = 0, skipped = 0;
+  while (const Event* ev = reader.Next()) {
+    if (ev->channel == channels::kLoggerMark) continue;
+    if (const auto line = JsonLine(*ev)) {
+      out << *line;
+      ++exported;
+    } else {
+      ++skipped;
+    }
+  }
+  diagnostics << FormatIssues(reader);
+  if (skipped > 0)
+    diagnostics << path << ": " << skipped << " events of no known type or damaged, skipped\n";
+  return exported;
 }
 
 PlotData ExtractPlotData(const std::string& path, TimeBase time_base) {

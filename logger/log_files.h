@@ -45,6 +45,10 @@ LogSummary Summarize(const std::string& path);
 ExportStats ExportChannel(const std::string& path, const std::string& channel, ExportFormat format,
                           std::ostream& out, std::ostream& diagnostics);
 
+/// Writes every event of the log at `path` whose type is known to `out` as JSON lines, in log
+/// order (JsonLine); the count of the others and damaged regions go to `diagnostics`.
+int64_t ExportAllChannels(const std::string& path, std::ostream& out, std::ostream& diagnostics);
+
 /// The plotted series of the log at `path` (PlotDataBuilder).
 PlotData ExtractPlotData(const std::string& path, TimeBase time_base);
 

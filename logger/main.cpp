@@ -56,8 +56,12 @@ int Main(int argc, char** argv) {
       "timestamp in µs, then every field by name) or CSV (one column per field, arrays "
       "flattened as name_0, name_1, ...).");
   exp->add_option("LOG", export_log, "LCM log file")->required()->check(CLI::ExistingFile);
-  exp->add_option("--channel", export_channel, "Channel to export, e.g. HEXAPOD_JOINT_CMD")
-      ->required();
+  auto* channel_opt =
+      exp->add_option("--channel", export_channel, "Channel to export, e.g. HEXAPOD_JOINT_CMD");
+  bool export_all = false;
+  exp->add_flag("--all", export_all,
+                "Every channel, in log order, as JSON lines (each line names its channel)")
+      ->excludes(channel_opt);
   exp->add_option("--format", export_format, "jsonl or csv")
       ->capture_default_str()
       ->check(CLI::IsMember({"jsonl", "csv"}));
@@ -95,14 +99,26 @@ int Main(int argc, char** argv) {
   }
   if (*exp) {
     const ExportFormat format = export_format == "csv" ? ExportFormat::kCsv : ExportFormat::kJsonl;
-    if (export_out.empty()) {
-      ExportChannel(export_log, export_channel, format, std::cout, std::cerr);
-    } else {
-      std::ofstream out(export_out);
-      if (!out) throw std::runtime_error("cannot write '" + export_out + "'");
-      ExportChannel(export_log, export_channel, format, out, std::cerr);
-      if (!out.flush()) throw std::runtime_error("error writing '" + export_out + "'");
+    if (!export_all && export_channel.empty()) {
+      std::cerr << "hexapod-log export: give --channel NAME or --all\n";
+      return 2;
     }
+    if (export_all && format == ExportFormat::kCsv) {
+      std::cerr << "hexapod-log export: --all writes JSON lines (a CSV holds one type)\n";
+      return 2;
+    }
+    std::ofstream file;
+    if (!export_out.empty()) {
+      file.open(export_out);
+      if (!file) throw std::runtime_error("cannot write '" + export_out + "'");
+    }
+    std::ostream& out = export_out.empty() ? std::cout : file;
+    if (export_all) {
+      ExportAllChannels(export_log, out, std::cerr);
+    } else {
+      ExportChannel(export_log, export_channel, format, out, std::cerr);
+    }
+    if (!out.flush()) throw std::runtime_error("error writing '" + export_out + "'");
     return 0;
   }
   if (*plot) {

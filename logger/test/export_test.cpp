@@ -137,6 +137,23 @@ TEST_F(ExportTest, EveryFieldOfEveryTypeIsExported) {
   });
 }
 
+TEST_F(ExportTest, AllChannelsInLogOrderAsJsonLines) {
+  std::ostringstream out, diagnostics;
+  EXPECT_EQ(ExportAllChannels(log_, out, diagnostics), 6);
+  const auto lines = Lines(out.str());
+  ASSERT_EQ(lines.size(), 6u);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const auto j = nlohmann::ordered_json::parse(lines[i]);
+    // In log order: the command of tick t (log time 100 + t), then its status (150 + t).
+    const int t = static_cast<int>(i / 2);
+    EXPECT_EQ(j["channel"], i % 2 == 0 ? channels::kJointCmd : channels::kGaitStatus) << i;
+    EXPECT_EQ(j["log_utime"], (i % 2 == 0 ? 100 : 150) + t);
+    EXPECT_EQ(j["tick"], t);
+  }
+  EXPECT_NE(diagnostics.str().find("1 events of no known type"), std::string::npos)
+      << diagnostics.str();
+}
+
 TEST_F(ExportTest, CsvFlattensArraysWithIndices) {
   const auto lines = Lines(Export(channels::kJointCmd, ExportFormat::kCsv));
   ASSERT_EQ(lines.size(), 4u);
