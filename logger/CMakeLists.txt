@@ -6,6 +6,8 @@ add_library(hexapod_log_core STATIC
   export.cpp
   summary.cpp
   plot.cpp
+  plot_data.cpp
+  plot_time.cpp
   replay_input.cpp
   replay_feed.cpp
   replay_compare.cpp
@@ -32,6 +34,8 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME recorder_test SOURCES test/recorder_test.cpp LIBS hexapod_log_files)
   hexapod_add_test(NAME replay_test SOURCES test/replay_test.cpp LIBS hexapod_log_files)
   hexapod_add_test(NAME plot_test SOURCES test/plot_test.cpp LIBS hexapod_log_files)
+  hexapod_add_test(NAME plot_time_test SOURCES test/plot_time_test.cpp LIBS hexapod_log_files)
+  hexapod_add_test(NAME plot_series_test SOURCES test/plot_series_test.cpp LIBS hexapod_log_files)
   # The golden logs of tests/data/ (recorded from hexapod-gait by logger/record_golden.sh).
   hexapod_add_test(NAME golden_log_test SOURCES test/golden_log_test.cpp LIBS hexapod_log_files)
   add_test(NAME replay_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/replay_cli_test.sh)

@@ -76,9 +76,9 @@ ExportStats ExportChannel(const std::string& path, const std::string& channel, E
   return exporter.stats();
 }
 
-PlotData ExtractPlotData(const std::string& path, TimeBase time_base) {
+PlotData ExtractPlotData(const std::string& path, TimeBase time_base, double foot_radius_m) {
   LogReader reader(path);
-  PlotDataBuilder builder(time_base);
+  PlotDataBuilder builder(time_base, foot_radius_m);
   while (const Event* ev = reader.Next()) builder.Add(*ev);
   return builder.Finish();
 }

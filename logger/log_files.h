@@ -46,6 +46,6 @@ ExportStats ExportChannel(const std::string& path, const std::string& channel, E
                           std::ostream& out, std::ostream& diagnostics);
 
 /// The plotted series of the log at `path` (PlotDataBuilder).
-PlotData ExtractPlotData(const std::string& path, TimeBase time_base);
+PlotData ExtractPlotData(const std::string& path, TimeBase time_base, double foot_radius_m = 0);
 
 }  // namespace hexapod::logger

@@ -29,9 +29,11 @@ int Main(int argc, char** argv) {
       "gait controller against a log. See logger/README.md."};
   app.require_subcommand(1);
   std::string config;
-  app.add_option("--config", config,
-                 "Robot description (TOML) for the subcommands that need one (replay); "
-                 "default: $HEXAPOD_CONFIG or the shipped config/tigerbug.toml")
+  app.add_option(
+         "--config", config,
+         "Robot description (TOML) for the subcommands that need one (replay; plot: the foot "
+         "radius); "
+         "default: $HEXAPOD_CONFIG or the shipped config/tigerbug.toml")
       ->check(CLI::ExistingFile);
   app.fallthrough();  // `replay LOG --config FILE` as well as `--config FILE replay LOG`
 
@@ -66,20 +68,25 @@ int Main(int argc, char** argv) {
   // plot
   std::string plot_log;
   std::string plot_out = "plots";
-  std::string plot_time = "log";
+  std::string plot_time = "utime";
   std::string gnuplot = "gnuplot";
   CLI::App* plot = app.add_subcommand(
       "plot",
-      "PNG plots with gnuplot: foot_height.png (foot z per leg, from HEXAPOD_GAIT_STATUS), "
-      "gait_diagram.png (feet in the air), joints.png (HEXAPOD_JOINT_CMD vs HEXAPOD_JOINT_STATE), "
+      "PNG plots with gnuplot: foot_height.png (feet above the ground per leg: HEXAPOD_SIM_TRUTH, "
+      "else HEXAPOD_GAIT_STATUS above the lowest foot), gait_diagram.png (feet in the air), "
+      "joints.png (HEXAPOD_JOINT_CMD vs HEXAPOD_JOINT_STATE, one line per source), "
       "body_pose.png (HEXAPOD_SIM_TRUTH, else HEXAPOD_IMU). Data and scripts are kept next to "
-      "the PNGs.");
+      "the PNGs. The foot radius comes from --config.");
   plot->add_option("LOG", plot_log, "LCM log file")->required()->check(CLI::ExistingFile);
   plot->add_option("--out", plot_out, "Output directory (created if missing)")
       ->capture_default_str();
   plot->add_option("--time", plot_time,
-                   "Time axis: log (the events' log timestamps, one clock for all channels) or "
-                   "utime (each message's own time: controller/sim time)")
+                   "Time axis. utime: the messages' own time, i.e. control/sim time (lockstep "
+                   "runs at their true length), on the clock of HEXAPOD_JOINT_CMD (else the "
+                   "first of gait status, sim truth, joint states, IMU); a source on the other "
+                   "kind of clock (wall-clock µs since 1970 vs sim time) is placed by its log "
+                   "time mapped onto that clock. log: the logger's receive time, one clock for "
+                   "every channel (a lockstep run looks shorter)")
       ->capture_default_str()
       ->check(CLI::IsMember({"log", "utime"}));
   plot->add_option("--gnuplot", gnuplot, "The gnuplot executable")->capture_default_str();
@@ -108,7 +115,10 @@ int Main(int argc, char** argv) {
   if (*plot) {
     const TimeBase base = plot_time == "utime" ? TimeBase::kUtime : TimeBase::kLog;
     std::vector<std::string> notes;
-    const PlotData data = ExtractPlotData(plot_log, base);
+    const double foot_radius_m =
+        hexapod::LoadRobotDescription(config.empty() ? hexapod::DefaultConfigPath() : config)
+            .foot_radius_m;
+    const PlotData data = ExtractPlotData(plot_log, base, foot_radius_m);
     const auto files = MakePlotFiles(data, base, &notes);
     for (const std::string& note : notes)
       std::fprintf(stderr, "hexapod-log plot: %s\n", note.c_str());

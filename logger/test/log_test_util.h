@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "logger/log_event.h"
+
 namespace hexapod::logger::testing {
 
 struct RawEvent {
@@ -40,6 +42,19 @@ inline void WriteLog(const std::string& path, const std::vector<RawEvent>& event
     ev.datalen = static_cast<int32_t>(e.data.size());
     ev.data = const_cast<uint8_t*>(e.data.data());
     ASSERT_EQ(log.writeEvent(&ev), 0);
+  }
+}
+
+/// Hands `events` to `sink.Add(const Event&)` in order, without a file.
+template <class Sink>
+void Feed(Sink& sink, const std::vector<RawEvent>& events) {
+  for (const RawEvent& e : events) {
+    Event ev;
+    ev.log_utime = e.utime;
+    ev.channel = e.channel;
+    ev.data = e.data.data();
+    ev.size = static_cast<int32_t>(e.data.size());
+    sink.Add(ev);
   }
 }
 

@@ -21,7 +21,8 @@ namespace {
 
 // 6 s of walking at 50 Hz: commands and status from the controller core, a "measured"
 // state that lags the command by one tick, sim truth moving forward and yawing slowly.
-std::vector<testing::RawEvent> WalkLog(bool with_truth) {
+// `twin`: also a servo driver's state, two ticks behind, stamped with the wall clock.
+std::vector<testing::RawEvent> WalkLog(bool with_truth, bool twin = false) {
   const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
   gait::ControllerLcm c(robot, gait::ControllerConfig::FromDescription(robot));
   std::vector<testing::RawEvent> log;
@@ -33,6 +34,7 @@ std::vector<testing::RawEvent> WalkLog(bool with_truth) {
       state.valid[JointIndex(i, j)] = 1;
     }
   c.OnJointState(state);
+  joint_state_t hardware = state;
   for (int64_t tick = 0; tick < 300; ++tick) {
     const int64_t utime = 1'000'000'000 + tick * 20000;
     teleop_cmd_t t{};
@@ -48,6 +50,14 @@ std::vector<testing::RawEvent> WalkLog(bool with_truth) {
     state.utime = utime + 15;
     state.seq = tick;
     log.push_back(testing::Encode(state.utime, channels::kJointState, state));
+    if (twin) {  // the servos follow the state the simulator reached a tick earlier
+      joint_state_t hw = hardware;
+      hw.source = joint_state_t::SOURCE_HARDWARE;
+      hw.utime = 1'797'591'343'000'000 + tick * 20000;
+      hw.seq = tick;
+      log.push_back(testing::Encode(utime + 17, channels::kJointState, hw));
+      hardware = state;
+    }
     for (int j = 0; j < 18; ++j) state.position[j] = cmd.position[j];  // measured lags a tick
     if (with_truth) {
       sim_truth_t truth{};
@@ -55,6 +65,9 @@ std::vector<testing::RawEvent> WalkLog(bool with_truth) {
       truth.seq = tick;
       truth.position[0] = 0.002 * static_cast<double>(tick) * 0.1;
       truth.position[2] = 0.1;
+      for (int leg = 0; leg < 6; ++leg) {  // a level body 0.1343 m above the ground
+        truth.foot_position[3 * leg + 2] = c.Status().foot_position[3 * leg + 2] + 0.1343;
+      }
       const double yaw = 0.001 * static_cast<double>(tick);
       truth.orientation[0] = std::cos(yaw / 2);
       truth.orientation[3] = std::sin(yaw / 2);
@@ -67,25 +80,28 @@ std::vector<testing::RawEvent> WalkLog(bool with_truth) {
 TEST(PlotTest, ExtractsFeetLiftedJointsAndPose) {
   testing::TempDir dir;
   testing::WriteLog(dir.File("walk.lcmlog"), WalkLog(true));
-  const PlotData d = ExtractPlotData(dir.File("walk.lcmlog"), TimeBase::kLog);
-  ASSERT_EQ(d.foot_z.size(), 300u);
+  const PlotData d = ExtractPlotData(dir.File("walk.lcmlog"), TimeBase::kLog, 0.02);
+  ASSERT_EQ(d.foot_height.size(), 300u);
   ASSERT_EQ(d.lifted.size(), 300u);
   EXPECT_EQ(d.joint_cmd.size(), 300u);
-  EXPECT_EQ(d.joint_state.size(), 300u);
+  ASSERT_EQ(d.joint_state.size(), 1u);
+  EXPECT_EQ(d.joint_state[0].source, "sim");
+  EXPECT_EQ(d.joint_state[0].samples.size(), 300u);
   EXPECT_EQ(d.body_pose.size(), 300u);
   EXPECT_EQ(d.pose_source, "sim truth");
-  EXPECT_NEAR(d.foot_z[0].t_s, 0.0, 1e-4);  // status is logged 10 µs after the command
-  EXPECT_NEAR(d.foot_z[299].t_s, 299 * 0.02, 1e-4);
+  EXPECT_NEAR(d.foot_height[0].t_s, 0.0, 1e-4);  // status is logged 10 µs after the command
+  EXPECT_NEAR(d.foot_height[299].t_s, 299 * 0.02, 1e-4);
   // Walking: some feet rise above the stance height, and the yaw of the truth comes out.
   double z_min = 1, z_max = -1;
   int lifted = 0;
-  for (size_t i = 0; i < d.foot_z.size(); ++i) {
+  for (size_t i = 0; i < d.foot_height.size(); ++i) {
     for (int leg = 0; leg < 6; ++leg) {
-      z_min = std::min(z_min, d.foot_z[i].values[leg]);
-      z_max = std::max(z_max, d.foot_z[i].values[leg]);
+      z_min = std::min(z_min, d.foot_height[i].values[leg]);
+      z_max = std::max(z_max, d.foot_height[i].values[leg]);
       lifted += d.lifted[i].values[leg] > 0.5;
     }
   }
+  EXPECT_NEAR(z_min, 0.0, 1e-3) << "standing feet on the ground";
   EXPECT_GT(z_max - z_min, 0.01) << "foot height 1.75 cm";
   EXPECT_GT(lifted, 200);
   EXPECT_NEAR(d.body_pose[299].values[5], 0.299, 1e-9);
@@ -101,7 +117,7 @@ TEST(PlotTest, ScriptsLabelAxesWithUnitsAndNoteWhatIsMissing) {
     ASSERT_EQ(files.count(name), 1u) << name;
     EXPECT_NE(files.at(name).find("message time (utime) [s]"), std::string::npos) << name;
   }
-  EXPECT_NE(files.at("foot_height.gp").find("z [m]"), std::string::npos);
+  EXPECT_NE(files.at("foot_height.gp").find("height [m]"), std::string::npos);
   EXPECT_NE(files.at("joints.gp").find("angle [rad]"), std::string::npos);
   EXPECT_EQ(files.count("body_pose.gp"), 0u);
   ASSERT_EQ(notes.size(), 1u);
@@ -110,15 +126,16 @@ TEST(PlotTest, ScriptsLabelAxesWithUnitsAndNoteWhatIsMissing) {
 
 TEST(PlotTest, GnuplotWritesEveryPng) {
   testing::TempDir dir;
-  testing::WriteLog(dir.File("walk.lcmlog"), WalkLog(true));
+  testing::WriteLog(dir.File("walk.lcmlog"), WalkLog(true, true));
   std::vector<std::string> notes;
-  const auto files = MakePlotFiles(ExtractPlotData(dir.File("walk.lcmlog"), TimeBase::kLog),
-                                   TimeBase::kLog, &notes);
+  const auto files = MakePlotFiles(ExtractPlotData(dir.File("walk.lcmlog"), TimeBase::kUtime),
+                                   TimeBase::kUtime, &notes);
   EXPECT_TRUE(notes.empty());
   const std::string out = std::string(HEXAPOD_BIN_DIR) + "/../tests/plot_test_out";
   std::filesystem::remove_all(out);
   const auto pngs = RunGnuplot(files, out);
   ASSERT_EQ(pngs.size(), 4u);
+  ASSERT_EQ(files.count("joint_state_hardware.dat"), 1u);
   for (const std::string& png : pngs) {
     const auto bytes = testing::ReadBytes(png);
     ASSERT_GT(bytes.size(), 10000u) << png << ": too small for a plot";
