@@ -35,6 +35,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME replay_test SOURCES test/replay_test.cpp LIBS hexapod_log_files)
   hexapod_add_test(NAME plot_test SOURCES test/plot_test.cpp LIBS hexapod_log_files)
   hexapod_add_test(NAME plot_time_test SOURCES test/plot_time_test.cpp LIBS hexapod_log_files)
+  add_dependencies(plot_time_test hexapod-log)  # runs `hexapod-log plot` for its default
   hexapod_add_test(NAME plot_series_test SOURCES test/plot_series_test.cpp LIBS hexapod_log_files)
   # The golden logs of tests/data/ (recorded from hexapod-gait by logger/record_golden.sh).
   hexapod_add_test(NAME golden_log_test SOURCES test/golden_log_test.cpp LIBS hexapod_log_files)

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
 #include "bus/channels.h"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
@@ -117,12 +121,21 @@ TEST(PlotTimeTest, StrayReferenceMessagesDoNotBendTheClock) {
 }
 
 TEST(PlotTimeTest, GoldenWalkStraightSpansItsTicks) {
-  const PlotData d = ExtractPlotData(
-      std::string(HEXAPOD_SOURCE_DIR) + "/tests/data/walk_straight.lcmlog", TimeBase::kUtime);
+  const std::string log = std::string(HEXAPOD_SOURCE_DIR) + "/tests/data/walk_straight.lcmlog";
+  const PlotData d = ExtractPlotData(log, TimeBase::kUtime);
   ASSERT_EQ(d.joint_cmd.size(), 146u);
   EXPECT_NEAR(d.joint_cmd.back().t_s, 2.9, 1e-9);
   EXPECT_NEAR(d.foot_height.back().t_s, 2.9, 1e-9);
   EXPECT_NEAR(d.body_pose.back().t_s, 2.9, 1e-9);
+  // The command line's default is this axis too (not the 0.85 s of log time).
+  testing::TempDir dir;
+  const std::string command = std::string(HEXAPOD_BIN_DIR) + "/hexapod-log plot " + log +
+                              " --out " + dir.path() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream cmd(dir.File("joint_cmd.dat"));
+  std::string line, last;
+  while (std::getline(cmd, line)) last = line;
+  EXPECT_EQ(last.substr(0, last.find(' ')), "2.900000");
 }
 
 }  // namespace
