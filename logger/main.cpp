@@ -83,10 +83,11 @@ int Main(int argc, char** argv) {
   plot->add_option("--time", plot_time,
                    "Time axis. utime: the messages' own time, i.e. control/sim time (lockstep "
                    "runs at their true length), on the clock of HEXAPOD_JOINT_CMD (else the "
-                   "first of gait status, sim truth, joint states, IMU); a source on the other "
-                   "kind of clock (wall-clock µs since 1970 vs sim time) is placed by its log "
-                   "time mapped onto that clock. log: the logger's receive time, one clock for "
-                   "every channel (a lockstep run looks shorter)")
+                   "first of gait status, sim truth, joint states, IMU); a message whose utime "
+                   "is more than 10 s from its log time mapped onto that clock (wall-clock µs "
+                   "since 1970 vs sim time, a restarted simulator) is placed by its log time. "
+                   "log: the logger's receive time, one clock for every channel (a lockstep run "
+                   "looks shorter)")
       ->capture_default_str()
       ->check(CLI::IsMember({"log", "utime"}));
   plot->add_option("--gnuplot", gnuplot, "The gnuplot executable")->capture_default_str();

@@ -149,9 +149,15 @@ PlotData PlotDataBuilder::Finish() const {
   }
   data.lifted = samples(lifted_);
   data.joint_cmd = samples(cmd_);
-  // Sim first, then hardware, then anything else: std::map orders the sources by number.
+  // Sim first, then hardware, then any other source by number.
+  for (const int source : {int{joint_state_t::SOURCE_SIM}, int{joint_state_t::SOURCE_HARDWARE}}) {
+    if (state_.count(source))
+      data.joint_state.push_back({SourceName(source), samples(state_.at(source))});
+  }
   for (const auto& [source, raw] : state_) {
-    data.joint_state.push_back({SourceName(source), samples(raw)});
+    if (source != joint_state_t::SOURCE_SIM && source != joint_state_t::SOURCE_HARDWARE) {
+      data.joint_state.push_back({SourceName(source), samples(raw)});
+    }
   }
   if (!truth_.empty()) {
     data.body_pose = samples(truth_);

@@ -4,6 +4,9 @@
 #include <cmath>
 
 namespace hexapod::logger {
+namespace {
+constexpr double kMaxClockRate = 1000;  // a lockstep run faster than 1000x real time: a stray
+}  // namespace
 
 ReferenceClock::ReferenceClock(const std::vector<int64_t>& log_us,
                                const std::vector<int64_t>& utime_us) {
@@ -29,6 +32,13 @@ ReferenceClock::ReferenceClock(const std::vector<int64_t>& log_us,
     pairs_.push_back({static_cast<double>(log_us[i]), static_cast<double>(utime_us[i])});
   }
   std::reverse(pairs_.begin(), pairs_.end());
+  // A stray utime can still end the run (huge) or start it (very negative): drop end pairs
+  // whose step no clock makes (faster than kMaxClockRate times log time, plus 1 s).
+  const auto absurd = [](const Pair& a, const Pair& b) {
+    return b.utime_us - a.utime_us > kMaxClockRate * (b.log_us - a.log_us) + 1e6;
+  };
+  while (pairs_.size() >= 2 && absurd(pairs_[pairs_.size() - 2], pairs_.back())) pairs_.pop_back();
+  while (pairs_.size() >= 2 && absurd(pairs_[0], pairs_[1])) pairs_.erase(pairs_.begin());
 }
 
 double ReferenceClock::Place(int64_t log_us, int64_t utime_us) const {

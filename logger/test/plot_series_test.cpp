@@ -43,10 +43,12 @@ TEST(PlotSeriesTest, TwinLogHasOneMeasuredLinePerSource) {
     log.push_back(testing::Encode(t + 5, channels::kJointState,
                                   State(joint_state_t::SOURCE_HARDWARE, t + 5, 0.2)));
   }
+  log.push_back(testing::Encode(1'000'000'000'000'000, channels::kJointState, State(0, 0, 0.3)));
   const PlotData d = Build(log);
-  ASSERT_EQ(d.joint_state.size(), 2u);
+  ASSERT_EQ(d.joint_state.size(), 3u);
   EXPECT_EQ(d.joint_state[0].source, "sim");
   EXPECT_EQ(d.joint_state[1].source, "hardware");
+  EXPECT_EQ(d.joint_state[2].source, "source 0");  // an unknown source comes last
   for (int k = 0; k < 2; ++k) {
     ASSERT_EQ(d.joint_state[k].samples.size(), 50u);
     for (const Sample& s : d.joint_state[k].samples) EXPECT_EQ(s.values[0], 0.1 * (k + 1));

@@ -104,7 +104,7 @@ TEST(PlotTimeTest, ReferenceClockMapsLogTimeBetweenAndBeyondItsSamples) {
 }
 
 TEST(PlotTimeTest, StrayReferenceMessagesDoNotBendTheClock) {
-  // A damaged command with a huge utime and one from the past among 20 ticks of a lockstep
+  // Damaged commands with huge and very negative utimes among 20 ticks of a lockstep
   // controller: the map follows the controller, and the strays go by their log time.
   std::vector<int64_t> log_us, utime_us;
   for (int64_t tick = 0; tick < 20; ++tick) {
@@ -115,8 +115,15 @@ TEST(PlotTimeTest, StrayReferenceMessagesDoNotBendTheClock) {
   utime_us.insert(utime_us.begin() + 5, int64_t{1} << 62);
   log_us.insert(log_us.begin() + 12, kLogStart + 11 * kLogStepUs + 10);
   utime_us.insert(utime_us.begin() + 12, -(int64_t{1} << 62));
+  // A stray at each end of the run: a very early utime first, a huge one last.
+  log_us.insert(log_us.begin(), kLogStart - 10);
+  utime_us.insert(utime_us.begin(), -(int64_t{1} << 61));
+  log_us.push_back(kLogStart + 20 * kLogStepUs);
+  utime_us.push_back(int64_t{1} << 61);
   const ReferenceClock clock(log_us, utime_us);
   EXPECT_EQ(clock.MapLogTime(kLogStart + 10 * kLogStepUs + kLogStepUs / 2), 10 * kTickUs + 10000);
+  EXPECT_EQ(clock.MapLogTime(kLogStart - 5), -5);
+  EXPECT_EQ(clock.MapLogTime(kLogStart + 20 * kLogStepUs), 19 * kTickUs + kLogStepUs);
   EXPECT_EQ(clock.Place(kLogStart + 5 * kLogStepUs, int64_t{1} << 62), 5 * kTickUs);
 }
 
