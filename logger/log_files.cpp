@@ -96,9 +96,9 @@ int64_t ExportAllChannels(const std::string& path, std::ostream& out, std::ostre
   return exported;
 }
 
-PlotData ExtractPlotData(const std::string& path, TimeBase time_base) {
+PlotData ExtractPlotData(const std::string& path, TimeBase time_base, double foot_radius_m) {
   LogReader reader(path);
-  PlotDataBuilder builder(time_base);
+  PlotDataBuilder builder(time_base, foot_radius_m);
   while (const Event* ev = reader.Next()) builder.Add(*ev);
   return builder.Finish();
 }
