@@ -79,7 +79,8 @@ void MissionReporter::OnJointCmd(const joint_cmd_t& c) {
   // Forged ticks may be anywhere in the int64 range: the distance, not c.tick - last_tick_.
   if (last_tick_ >= 0 && c.tick > last_tick_ && bus::Distance(last_tick_, c.tick) > 1) {
     const uint64_t gap = bus::Distance(last_tick_, c.tick) - 1;
-    report_.tick_gaps += static_cast<int64_t>(std::min<uint64_t>(gap, INT64_MAX / 2));
+    report_.tick_gaps = bus::SaturatingAdd(
+        report_.tick_gaps, static_cast<int64_t>(std::min<uint64_t>(gap, INT64_MAX)));
   }
   last_tick_ = c.tick;
 }
@@ -89,7 +90,7 @@ std::string FormatReport(const MissionReport& r) {
   os.setf(std::ios::fixed);
   os.precision(3);
   int64_t rejected = 0;
-  for (auto& [k, v] : r.rejects) rejected += v;
+  for (auto& [k, v] : r.rejects) rejected = bus::SaturatingAdd(rejected, v);
   os << "mission: " << r.duration_s << " s of sim time\n"
      << "  distance (start to end)   " << r.distance_m << " m   (path " << r.path_length_m
      << " m)\n"

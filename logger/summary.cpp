@@ -66,7 +66,7 @@ void LogSummarizer::Add(const Event& event) {
     s.channel = ev->channel;
     s.first_log_utime = ev->log_utime;
   } else if (!marker) {  // the stop marker's events are no stream: no gaps, no rate
-    const int64_t gap = ev->log_utime - s.last_log_utime;
+    const int64_t gap = bus::SaturatingSub(ev->log_utime, s.last_log_utime);
     acc.gaps.push_back(gap);
     if (gap > s.max_gap_us) {
       s.max_gap_us = gap;
@@ -113,7 +113,8 @@ LogSummary LogSummarizer::Finish() const {
   for (const auto& [name, acc] : channels_) {
     ChannelSummary s = acc.summary;
     s.streams = static_cast<int64_t>(acc.last_seq.size());
-    if (s.max_gap_at_us >= 0) s.max_gap_at_us -= out.first_log_utime;
+    if (s.max_gap_at_us >= 0)
+      s.max_gap_at_us = bus::SaturatingSub(s.max_gap_at_us, out.first_log_utime);
     // The usual step: the most frequent one (1 for seq; the publication period in ticks for
     // a message sent every N ticks). Larger steps are whole multiples of it missing.
     int64_t usual = 1, most = 0;
@@ -121,16 +122,19 @@ LogSummary LogSummarizer::Finish() const {
       if (count > most) usual = step, most = count;
     }
     for (const auto& [step, count] : acc.steps) {
-      if (step > usual) s.dropped += count * ((step + usual / 2) / usual - 1);
+      if (step <= usual) continue;
+      // step / usual rounded (without step + usual / 2, which a forged step overflows).
+      const int64_t multiple = step / usual + (step % usual >= (usual + 1) / 2 ? 1 : 0);
+      s.dropped = bus::SaturatingAdd(s.dropped, bus::SaturatingMul(count, multiple - 1));
     }
     if (!acc.gaps.empty()) {
       std::vector<int64_t> sorted = acc.gaps;
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
       s.median_gap_us = sorted[sorted.size() / 2];
       for (int64_t gap : acc.gaps) {
-        if (gap > 3 * s.median_gap_us) ++s.long_gaps;
+        if (gap > bus::SaturatingMul(3, s.median_gap_us)) ++s.long_gaps;
       }
-      const int64_t span = s.last_log_utime - s.first_log_utime;
+      const int64_t span = bus::SaturatingSub(s.last_log_utime, s.first_log_utime);
       if (span > 0) s.rate_hz = static_cast<double>(s.events - 1) * 1e6 / static_cast<double>(span);
     }
     out.channels.push_back(s);
@@ -149,12 +153,13 @@ std::string Fixed2(double v) {
 std::string FormatSummary(const LogSummary& summary) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%s: %" PRId64 " bytes, %" PRId64 " events over %s s (%" PRId64
-                " LCM_SELF_TEST events ignored)\n",
-                summary.path.c_str(), summary.file_bytes, summary.events,
-                Seconds(summary.last_log_utime - summary.first_log_utime).c_str(),
-                summary.self_test_events);
+  std::snprintf(
+      line, sizeof line,
+      "%s: %" PRId64 " bytes, %" PRId64 " events over %s s (%" PRId64
+      " LCM_SELF_TEST events ignored)\n",
+      summary.path.c_str(), summary.file_bytes, summary.events,
+      Seconds(bus::SaturatingSub(summary.last_log_utime, summary.first_log_utime)).c_str(),
+      summary.self_test_events);
   text += line;
   std::snprintf(line, sizeof line, "%-22s %-15s %8s %9s %9s %9s %10s %6s %5s %8s %6s %8s %7s\n",
                 "channel", "type", "events", "rate_Hz", "median_s", "max_gap_s", "max_gap_at",

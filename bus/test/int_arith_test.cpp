@@ -29,6 +29,15 @@ TEST(IntArithTest, SaturatingSubClamps) {
   EXPECT_EQ(SaturatingSub(kMax, -1), kMax);
 }
 
+TEST(IntArithTest, SaturatingAddAndMulClamp) {
+  EXPECT_EQ(SaturatingAdd(kMax - 1, 5), kMax);
+  EXPECT_EQ(SaturatingAdd(kMin + 1, -5), kMin);
+  EXPECT_EQ(SaturatingAdd(2, 3), 5);
+  EXPECT_EQ(SaturatingMul(3, kMax / 2), kMax);
+  EXPECT_EQ(SaturatingMul(-3, kMax / 2), kMin);
+  EXPECT_EQ(SaturatingMul(-4, -5), 20);
+}
+
 TEST(IntArithTest, ExtremeTicksAndTimesNeverFollowTheSimClock) {
   SimClock clock;
   const int8_t sim = joint_state_t::SOURCE_SIM;
