@@ -23,6 +23,17 @@ before() {
   done | awk -F, -v k="$k" '$4 < k { seen[$4] = 1 } END { print length(seen) }'
 }
 
+# expect N EXPECTED WHAT: the native writer loses nothing; lcm-logger 1.3.1 may drop a few when
+# a loaded machine starves it (its 30-message queue), so for it the test checks that the stop
+# came after the messages: at least 90 % of those published before it are in the log.
+expect() {
+  if [ "$writer" = native ]; then
+    [ "$1" -eq "$2" ] || fail "$3: $1 of $2 messages published before the stop are in the log"
+  else
+    [ $(($1 * 10)) -ge $(($2 * 9)) ] || fail "$3: only $1 of $2 (lcm-logger)"
+  fi
+}
+
 for writer in native lcm-logger; do
   # lcm-logger 1.3.1 drops messages when starved of CPU for a few ms (LCM's 30-message queue,
   # see logger/README.md): it gets a gentler load, so that this test checks the stop only.
@@ -39,7 +50,7 @@ for writer in native lcm-logger; do
   [ "${#files[@]}" -eq 1 ] || fail "expected one file, got ${files[*]}"
   [[ "$(basename "${files[0]}")" =~ ^run-[0-9]{8}-[0-9]{6}\.lcmlog$ ]] || fail "name ${files[0]}"
   n=$(before "${files[0]}" $((1500 / k)))
-  [ "$n" -eq $((1500 / k)) ] || fail "SIGINT: $n of $((1500 / k)) messages published before the stop are in the log"
+  expect "$n" $((1500 / k)) SIGINT
   "$bin/hexapod-log" summary "${files[0]}"
 
   echo "== $writer: SIGTERM, explicit --lcm-url (passed as --lcm-url=URL), --file"
@@ -51,7 +62,7 @@ for writer in native lcm-logger; do
   "$pub" --count $((1500 / k)) --rate $((2000 / k)) --signal-pid "$rec" --signal-after $((1000 / k)) --signal TERM --lcm-url "$url"
   wait "$rec" || fail "record exited with $?"
   n=$(before "$work/$writer-b/b.lcmlog" $((1000 / k)))
-  [ "$n" -eq $((1000 / k)) ] || fail "SIGTERM: $n of $((1000 / k))"
+  expect "$n" $((1000 / k)) SIGTERM
 
   echo "== $writer: Ctrl-C to the whole process group (as a terminal sends it)"
   setsid "$bin/hexapod-log" record --writer "$writer" -q --dir "$work/$writer-c" --file c.lcmlog &
@@ -61,7 +72,7 @@ for writer in native lcm-logger; do
   "$pub" --count $((1500 / k)) --rate $((1000 / k)) --signal-pid=-"$rec" --signal-after $((1000 / k))
   wait "$rec" || fail "record exited with $?"
   n=$(before "$work/$writer-c/c.lcmlog" $((1000 / k)))
-  [ "$n" -eq $((1000 / k)) ] || fail "group SIGINT: $n of $((1000 / k)) (did lcm-logger get the signal too?)"
+  expect "$n" $((1000 / k)) "group SIGINT (did lcm-logger get the signal too?)"
 
   echo "== $writer: --split-mb: numbered files, nothing lost across them"
   "$bin/hexapod-log" record --writer "$writer" -q --dir "$work/$writer-d" --file d.lcmlog --split-mb "$split" &
@@ -73,7 +84,7 @@ for writer in native lcm-logger; do
   files=("$work/$writer-d"/d.lcmlog.*)
   [ "${#files[@]}" -ge 4 ] || fail "expected >= 4 files of $split MB, got ${#files[@]}"
   n=$(before "${files[@]}" $((2000 / k)))
-  [ "$n" -eq $((2000 / k)) ] || fail "split: $n of $((2000 / k))"
+  expect "$n" $((2000 / k)) split
 
 done
 
