@@ -9,20 +9,12 @@
 #include "logger/message_fields.h"
 #include "logger/plot.h"
 #include "logger/plot_time.h"
+#include "robot_model/attitude.h"
 
 namespace hexapod::logger {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Roll, pitch, yaw (rad, Z-Y-X convention) of the unit quaternion [w, x, y, z].
-std::array<double, 3> RollPitchYaw(const double q[4]) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  return {roll, pitch, yaw};
-}
 
 std::string SourceName(int source) {
   if (source == joint_state_t::SOURCE_SIM) return "sim";

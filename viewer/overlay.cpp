@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "bus/gait_modes.h"
+#include "robot_model/attitude.h"
 
 namespace hexapod::viewer {
 namespace {
@@ -27,11 +28,8 @@ std::string Format(const char* fmt, auto... args) {
 }  // namespace
 
 Eigen::Vector3d RollPitchYaw(const double (&q)[4]) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  return {roll, pitch, yaw};
+  const std::array<double, 3> a = hexapod::RollPitchYaw(q);
+  return {a[0], a[1], a[2]};
 }
 
 std::string ModeName(int mode) {
