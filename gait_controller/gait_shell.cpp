@@ -15,7 +15,10 @@ GaitShell::GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t con
       controller_(controller),
       config_(std::move(config)),
       lockstep_(lockstep),
-      ch_(channels) {
+      teleop_channel_(channels(channels::kTeleop)),
+      config_channel_(channels(channels::kGaitConfig)),
+      cmd_channel_(channels(channels::kJointCmd)),
+      status_channel_(channels(channels::kGaitStatus)) {
   config_every_ = std::max<int64_t>(1, std::llround(controller.config().core.control_rate_hz));
   if (auth.key) {
     signer_.emplace(*auth.key, bus::WallTimeMicros());
@@ -26,7 +29,7 @@ GaitShell::GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t con
 void GaitShell::OnTeleop(const teleop_cmd_t& m) {
   if (verifier_) {
     const bus::AuthVerdict v =
-        verifier_->Verify(m, ch_(channels::kTeleop), m.sender, bus::WallTimeMicros());
+        verifier_->Verify(m, teleop_channel_, m.sender, bus::WallTimeMicros());
     if (v != bus::AuthVerdict::kOk) {
       controller_.CountReject(std::string("teleop_auth_") + bus::AuthVerdictName(v));
       return;
@@ -62,14 +65,14 @@ void GaitShell::Tick(int64_t utime, int64_t state_tick) {
   if (cmd.tick % config_every_ == 0) {  // before the command, so a log has it first
     config_.utime = cmd.utime;
     config_.tick = cmd.tick;
-    lcm_.publish(ch_(channels::kGaitConfig), &config_);
+    lcm_.publish(config_channel_, &config_);
   }
   if (controller_.started()) {
-    if (signer_) signer_->Sign(&cmd, ch_(channels::kJointCmd), bus::WallTimeMicros());
-    lcm_.publish(ch_(channels::kJointCmd), &cmd);
+    if (signer_) signer_->Sign(&cmd, cmd_channel_, bus::WallTimeMicros());
+    lcm_.publish(cmd_channel_, &cmd);
   }
   const gait_status_t status = controller_.Status();
-  lcm_.publish(ch_(channels::kGaitStatus), &status);
+  lcm_.publish(status_channel_, &status);
 }
 
 }  // namespace hexapod::gait

@@ -45,7 +45,8 @@ class GaitShell {
   int64_t config_every_;  // ticks: once a second
   int64_t tick_ = 0;
   bus::SimClock sim_clock_;  // lockstep only
-  const bus::RobotChannels& ch_;
+  // This robot's channel names, spelled once at start-up (bus/robot_channels.h).
+  const std::string teleop_channel_, config_channel_, cmd_channel_, status_channel_;
   std::optional<bus::Signer> signer_;
   std::optional<bus::Verifier> verifier_;
 };

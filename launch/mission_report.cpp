@@ -77,8 +77,9 @@ void MissionReporter::OnStatus(const gait_status_t& s) {
 void MissionReporter::OnJointCmd(const joint_cmd_t& c) {
   ++report_.joint_cmds;
   // Forged ticks may be anywhere in the int64 range: the distance, not c.tick - last_tick_.
-  if (last_tick_ >= 0 && c.tick > last_tick_ && bus::Distance(last_tick_, c.tick) > 1) {
-    const uint64_t gap = bus::Distance(last_tick_, c.tick) - 1;
+  const uint64_t step = c.tick > last_tick_ ? bus::Distance(last_tick_, c.tick) : 0;
+  if (last_tick_ >= 0 && step > 1) {
+    const uint64_t gap = step - 1;
     report_.tick_gaps = bus::SaturatingAdd(
         report_.tick_gaps, static_cast<int64_t>(std::min<uint64_t>(gap, INT64_MAX)));
   }
