@@ -129,6 +129,7 @@ Profile ParseProfile(std::string_view toml_text, std::string_view source,
     s.exit_stops_all = BoolOr(*t, source, key, "exit_stops_all", false);
     s.pass_lcm_url = BoolOr(*t, source, key, "lcm_url", true);
     s.pass_auth = BoolOr(*t, source, key, "auth", false);
+    s.ready_when = (*t)["ready_when"].value_or(std::string());
     p.processes.push_back(std::move(s));
   }
   for (const auto& [k, v] : builtins) known.erase(k);

@@ -16,6 +16,8 @@
 //   stop_timeout = 5.0          # s between SIGINT and SIGKILL
 //   lcm_url = true              # append --lcm-url URL and --robot NAME when the launch has them
 //   auth = false                # true: also append --key FILE and --auth MODE (signers/verifiers)
+//   ready_when = ""             # text the process prints once ready: the processes after it
+//                               # start only then (at most 5 s later), e.g. the logger's
 //
 // A command's first word without a slash is looked up next to hexapod-launch (build/bin).
 // Built-in variables, usable in commands and in [vars] defaults, set by hexapod-launch:
@@ -47,6 +49,7 @@ struct ProcessSpec {
   double stop_timeout_s = 5.0;
   bool pass_lcm_url = true;  // and --robot
   bool pass_auth = false;    // --key and --auth
+  std::string ready_when;    // "" = the next process starts at once
 };
 
 /// The bus settings of a launch, handed on to its processes (BusArgsFor).

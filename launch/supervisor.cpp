@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstring>
 
 namespace hexapod::launch {
@@ -19,7 +20,21 @@ int Supervise(const Profile& profile, const LaunchBus& bus, const std::function<
     procs.push_back(std::move(r));
   }
   Say("profile " + profile.name + ": " + profile.description);
-  for (auto& r : procs) Start(r, emit);
+  for (Running& r : procs) {
+    Start(r, emit);
+    if (r.spec.ready_when.empty()) continue;
+    // The processes after it start once it says it is ready (a logger subscribed before the
+    // first message is published), or after 5 s.
+    bool ready = false;
+    const EmitLine watch = [&](const std::string& name, const std::string& line) {
+      if (name == r.spec.name && line.find(r.spec.ready_when) != std::string::npos) ready = true;
+      emit(name, line);
+    };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!ready && !stop_signal() && std::chrono::steady_clock::now() < deadline)
+      PumpOutput(procs, 50, watch);
+    if (!ready) Say(r.spec.name + " did not say it is ready within 5 s: starting the others");
+  }
 
   bool stop_all = false;
   int exit_code = 0;

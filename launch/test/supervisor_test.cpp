@@ -84,6 +84,26 @@ backoff_max = 0.2
   EXPECT_EQ(out.Count("received"), 1);
 }
 
+TEST(SupervisorTest, TheNextProcessStartsOnceTheReadyOneSaysSo) {
+  const Profile p = ProfileOf(R"(
+[[process]]
+name = "logger"
+command = ["sh", "-c", "sleep 0.4; echo subscribed; sleep 1"]
+ready_when = "subscribed"
+restart = "no"
+[[process]]
+name = "publisher"
+command = ["sh", "-c", "echo first"]
+restart = "no"
+)");
+  Lines out;
+  Supervise(
+      p, {}, [] { return 0; }, out.Sink());
+  // The publisher is started only after the logger's ready line.
+  EXPECT_LT(out.IndexOf("[logger] subscribed"), out.IndexOf("started publisher"));
+  EXPECT_EQ(out.Count("did not say it is ready"), 0);
+}
+
 TEST(SupervisorTest, PassesTheBusSettingsToTheProcessesThatTakeThem) {
   const Profile p = ProfileOf(R"(
 [[process]]
