@@ -8,8 +8,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "bus/enum_names.h"
 #include "bus/flags.h"
-#include "bus/gait_modes.h"
 #include "gait_controller/controller_flags.h"
 #include "gait_controller/script_runner.h"
 

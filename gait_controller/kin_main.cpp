@@ -17,6 +17,7 @@
 
 #include "bus/flags.h"
 #include "robot_model/description.h"
+#include "robot_model/joint_names.h"
 #include "robot_model/kinematics.h"
 #include "robot_model/urdf.h"
 
@@ -90,11 +91,10 @@ int main(int argc, char** argv) {
   // The joints of T1 T2 T3 that lie outside the description's limits (FK is still computed:
   // the geometry is defined there, the robot cannot reach it).
   auto limits = [&] {
-    static constexpr const char* kJoint[3] = {"hip", "knee", "ankle"};
     json outside = json::array();
     for (int j = 0; j < 3; ++j)
       if (values[j] < robot.joint_min_rad[j] || values[j] > robot.joint_max_rad[j])
-        outside.push_back(kJoint[j]);
+        outside.push_back(hexapod::kJointKindNames[j]);
     return outside;
   };
   json out;

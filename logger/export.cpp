@@ -7,8 +7,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "logger/message_fields.h"
-
 namespace hexapod::logger {
 namespace {
 
@@ -52,11 +50,14 @@ class JsonVisitor {
  public:
   explicit JsonVisitor(nlohmann::ordered_json* object) : object_(object) {}
   template <class T>
-  void Field(const char* name, const T& value) {
+  void Field(const char* name, const T& value, Labels labels = {}) {
     (*object_)[name] = JsonValue(value, false);
+    if constexpr (std::is_integral_v<T>) {
+      if (labels.value_name) (*object_)[std::string(name) + "_name"] = labels.value_name(value);
+    }
   }
   template <class T>
-  void Bool(const char* name, const T& value) {
+  void Bool(const char* name, const T& value, Labels = {}) {
     (*object_)[name] = JsonValue(value, true);
   }
 
@@ -93,14 +94,14 @@ class ShapeVisitor {
  public:
   explicit ShapeVisitor(std::vector<Column>* columns) : columns_(columns) {}
   template <class T>
-  void Field(const char* name, const T& value) {
-    if (index_ == columns_->size()) columns_->push_back({name, Length(value)});
+  void Field(const char* name, const T& value, Labels labels = {}) {
+    if (index_ == columns_->size()) columns_->push_back({name, Length(value), labels});
     Column& column = (*columns_)[index_++];
     column.length = std::max(column.length, Length(value));
   }
   template <class T>
-  void Bool(const char* name, const T& value) {
-    Field(name, value);
+  void Bool(const char* name, const T& value, Labels labels = {}) {
+    Field(name, value, labels);
   }
 
  private:
@@ -122,11 +123,11 @@ class RowVisitor {
  public:
   RowVisitor(const std::vector<Column>& columns, std::string* row) : columns_(columns), row_(row) {}
   template <class T>
-  void Field(const char* name, const T& value) {
+  void Field(const char* name, const T& value, Labels = {}) {
     Add(name, value, false);
   }
   template <class T>
-  void Bool(const char* name, const T& value) {
+  void Bool(const char* name, const T& value, Labels = {}) {
     Add(name, value, true);
   }
 
@@ -137,6 +138,9 @@ class RowVisitor {
     if constexpr (std::is_same_v<T, std::string> || std::is_arithmetic_v<T>) {
       row_->push_back(',');
       *row_ += Cell(value, as_bool);
+      if constexpr (std::is_integral_v<T>) {
+        if (column.labels.value_name) *row_ += "," + CsvCell(column.labels.value_name(value));
+      }
     } else {
       int64_t i = 0;
       for (const auto& element : value) {
@@ -213,9 +217,10 @@ std::string ChannelExporter::Header() const {
   for (const Column& column : columns_) {
     if (column.length < 0) {
       header += "," + column.name;
+      if (column.labels.value_name) header += "," + column.name + "_name";
     } else {
       for (int64_t i = 0; i < column.length; ++i) {
-        header += "," + column.name + "_" + std::to_string(i);
+        header += "," + column.name + "_" + ElementName(column.labels.elements, i);
       }
     }
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "logger/log_event.h"
+#include "logger/message_fields.h"
 
 namespace hexapod::logger {
 
@@ -23,10 +24,12 @@ struct ExportStats {
 };
 
 namespace internal {
-// One field's CSV shape: a scalar (length -1) or an array of `length` columns.
+// One field's CSV shape: a scalar (length -1) or an array of `length` columns, and its
+// labels (element names; an enumeration gets a second column, "<name>_name").
 struct Column {
   std::string name;
   int64_t length = -1;
+  Labels labels;
 };
 }  // namespace internal
 
@@ -36,8 +39,11 @@ struct Column {
 ///   in the log), then every message field by its own name (arrays as JSON arrays, LCM
 ///   booleans as true/false);
 /// - kCsv: a header row, then one row per event: channel, log_utime, one column per field,
-///   arrays flattened with indices (position_0 .. position_17); variable-length arrays get
-///   as many columns as their longest instance, shorter ones leave cells empty.
+///   arrays flattened by element name (position_leg1_hip .. position_leg6_ankle,
+///   orientation_w, body_offset_roll; message_fields.h) or else by index (axes_0 ..);
+///   variable-length arrays get as many columns as their longest instance, shorter ones
+///   leave cells empty.
+/// An enumerated field is followed by its value's name: "mode_name" in both formats.
 /// Numbers are written with the shortest text that reads back to the same value.
 /// Any event of a known type as a JSON line (the all-channels export); nothing when it is of
 /// no known type or does not decode.

@@ -7,9 +7,11 @@
 // adding a field to a message without listing it below breaks the build's tests.
 //
 // A visitor is any object with two member templates:
-//   template <class T> void Field(const char* name, const T& value);  // number or string
-//   template <class T> void Bool(const char* name, const T& value);   // LCM boolean (int8_t)
-// where T is a scalar, std::string, a fixed array U[N] or a std::vector<U>.
+//   template <class T> void Field(const char* name, const T& value, Labels labels = {});
+//   template <class T> void Bool(const char* name, const T& value, Labels labels = {});
+// Field for a number or a string, Bool for an LCM boolean (int8_t), where T is a scalar,
+// std::string, a fixed array U[N] or a std::vector<U>; `labels` names an array's elements
+// and an enumerated value (for export's columns).
 
 #include <cstdint>
 #include <string>
@@ -17,9 +19,24 @@
 
 #include "bus/channels.h"
 #include "bus/decode.h"
+#include "bus/enum_names.h"
 #include "bus/message_types.h"
 
 namespace hexapod::logger {
+
+/// What an array's elements are, for their names: kIndex "0", "1", ..; kJoints "leg1_hip" ..
+/// "leg6_ankle"; kLegs "leg1" .. "leg6"; kLegXyz "leg1_x" .. "leg6_z"; kXyz, kXy, kWxyz
+/// (quaternion), kRollPitchYaw, kPose (x, y, z, roll, pitch, yaw).
+enum class Elements { kIndex, kJoints, kLegs, kLegXyz, kXyz, kXy, kWxyz, kRollPitchYaw, kPose };
+
+/// How the log tools label a field beyond its name.
+struct Labels {
+  Elements elements = Elements::kIndex;
+  std::string (*value_name)(int) = nullptr;  // an enumeration: the name of a value
+};
+
+/// The name of element `i` of an array labelled `elements` (its index when it has none).
+std::string ElementName(Elements elements, size_t i);
 
 template <class V>
 void VisitFields(const gait_status_t& m, V& v) {
@@ -28,21 +45,21 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("controller_id", m.controller_id);
   v.Field("other_controller_id", m.other_controller_id);
   v.Field("other_controller_commands", m.other_controller_commands);
-  v.Field("mode", m.mode);
+  v.Field("mode", m.mode, Labels{.value_name = bus::GaitModeName});
   v.Field("gait_name", m.gait_name);
   v.Field("phase", m.phase);
   v.Field("num_phases", m.num_phases);
   v.Field("k", m.k);
   v.Field("k_max", m.k_max);
   v.Bool("walking", m.walking);
-  v.Bool("lifted", m.lifted);
+  v.Bool("lifted", m.lifted, Labels{Elements::kLegs});
   v.Bool("awaiting_touchdown", m.awaiting_touchdown);
-  v.Field("foot_position", m.foot_position);
-  v.Field("foot_error_m", m.foot_error_m);
-  v.Field("body_offset", m.body_offset);
+  v.Field("foot_position", m.foot_position, Labels{Elements::kLegXyz});
+  v.Field("foot_error_m", m.foot_error_m, Labels{Elements::kLegs});
+  v.Field("body_offset", m.body_offset, Labels{Elements::kPose});
   v.Field("stride_m", m.stride_m);
   v.Field("foot_height_m", m.foot_height_m);
-  v.Bool("saturated", m.saturated);
+  v.Bool("saturated", m.saturated, Labels{Elements::kJoints});
   v.Field("saturation_count", m.saturation_count);
   v.Field("touchdown_wait_count", m.touchdown_wait_count);
   v.Field("touchdown_timeout_count", m.touchdown_timeout_count);
@@ -63,7 +80,7 @@ void VisitFields(const gait_config_t& m, V& v) {
   v.Field("description_hash", m.description_hash);
   v.Field("control_rate_hz", m.control_rate_hz);
   v.Bool("lockstep", m.lockstep);
-  v.Field("ik_mode", m.ik_mode);
+  v.Field("ik_mode", m.ik_mode, Labels{.value_name = bus::IkModeName});
   v.Field("deadman_ticks", m.deadman_ticks);
   v.Field("startup_window_ticks", m.startup_window_ticks);
   v.Bool("auto_stand", m.auto_stand);
@@ -104,10 +121,10 @@ template <class V>
 void VisitFields(const imu_t& m, V& v) {
   v.Field("utime", m.utime);
   v.Field("seq", m.seq);
-  v.Field("accel", m.accel);
-  v.Field("gyro", m.gyro);
-  v.Field("orientation", m.orientation);
-  v.Field("magnetic", m.magnetic);
+  v.Field("accel", m.accel, Labels{Elements::kXyz});
+  v.Field("gyro", m.gyro, Labels{Elements::kXyz});
+  v.Field("orientation", m.orientation, Labels{Elements::kWxyz});
+  v.Field("magnetic", m.magnetic, Labels{Elements::kXyz});
   v.Field("compass_heading", m.compass_heading);
 }
 
@@ -123,7 +140,7 @@ void VisitFields(const joint_cmd_t& m, V& v) {
   v.Field("state_tick", m.state_tick);
   v.Field("sim_state_seq", m.sim_state_seq);
   v.Field("hw_state_seq", m.hw_state_seq);
-  v.Field("position", m.position);
+  v.Field("position", m.position, Labels{Elements::kJoints});
   v.Bool("torque_enable", m.torque_enable);
   v.Field("auth_key_id", m.auth_key_id);
   v.Field("auth_epoch", m.auth_epoch);
@@ -135,13 +152,13 @@ template <class V>
 void VisitFields(const joint_state_t& m, V& v) {
   v.Field("utime", m.utime);
   v.Field("seq", m.seq);
-  v.Field("source", m.source);
+  v.Field("source", m.source, Labels{.value_name = bus::JointSourceName});
   v.Field("tick", m.tick);
   v.Field("cmd_tick", m.cmd_tick);
-  v.Field("position", m.position);
-  v.Field("velocity", m.velocity);
-  v.Field("effort", m.effort);
-  v.Bool("valid", m.valid);
+  v.Field("position", m.position, Labels{Elements::kJoints});
+  v.Field("velocity", m.velocity, Labels{Elements::kJoints});
+  v.Field("effort", m.effort, Labels{Elements::kJoints});
+  v.Bool("valid", m.valid, Labels{Elements::kJoints});
 }
 
 template <class V>
@@ -198,13 +215,13 @@ void VisitFields(const sim_truth_t& m, V& v) {
   v.Field("utime", m.utime);
   v.Field("seq", m.seq);
   v.Field("tick", m.tick);
-  v.Field("position", m.position);
-  v.Field("orientation", m.orientation);
-  v.Field("linear_velocity", m.linear_velocity);
-  v.Field("angular_velocity", m.angular_velocity);
-  v.Bool("foot_contact", m.foot_contact);
-  v.Field("foot_force", m.foot_force);
-  v.Field("foot_position", m.foot_position);
+  v.Field("position", m.position, Labels{Elements::kXyz});
+  v.Field("orientation", m.orientation, Labels{Elements::kWxyz});
+  v.Field("linear_velocity", m.linear_velocity, Labels{Elements::kXyz});
+  v.Field("angular_velocity", m.angular_velocity, Labels{Elements::kXyz});
+  v.Bool("foot_contact", m.foot_contact, Labels{Elements::kLegs});
+  v.Field("foot_force", m.foot_force, Labels{Elements::kLegXyz});
+  v.Field("foot_position", m.foot_position, Labels{Elements::kLegXyz});
 }
 
 template <class V>
@@ -212,15 +229,15 @@ void VisitFields(const teleop_cmd_t& m, V& v) {
   v.Field("utime", m.utime);
   v.Field("seq", m.seq);
   v.Field("sender", m.sender);
-  v.Field("walk_m", m.walk_m);
+  v.Field("walk_m", m.walk_m, Labels{Elements::kXy});
   v.Field("yaw_rate", m.yaw_rate);
-  v.Field("body_velocity", m.body_velocity);
-  v.Field("body_angular_rate", m.body_angular_rate);
+  v.Field("body_velocity", m.body_velocity, Labels{Elements::kXyz});
+  v.Field("body_angular_rate", m.body_angular_rate, Labels{Elements::kRollPitchYaw});
   v.Field("gait_name", m.gait_name);
   v.Field("stride_m", m.stride_m);
   v.Field("foot_height_m", m.foot_height_m);
   v.Field("k_max", m.k_max);
-  v.Field("mode_request", m.mode_request);
+  v.Field("mode_request", m.mode_request, Labels{.value_name = bus::ModeRequestName});
   v.Field("auth_key_id", m.auth_key_id);
   v.Field("auth_epoch", m.auth_epoch);
   v.Field("auth_counter", m.auth_counter);

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "robot_model/joint_names.h"
+
 namespace hexapod::logger {
 namespace {
 
@@ -120,7 +122,6 @@ std::string StateFile(const JointStateSeries& s) {
 }
 
 std::string Joints(const PlotData& data, const std::string& xlabel) {
-  static const char* kJointNames[3] = {"hip", "knee", "ankle"};
   static const char* kStateStyles[3] = {"lw 1.2 dt 2 lc rgb '#d62728'",
                                         "lw 1.2 dt 4 lc rgb '#2ca02c'",
                                         "lw 1.2 dt 3 lc rgb '#9467bd'"};
@@ -135,7 +136,8 @@ std::string Joints(const PlotData& data, const std::string& xlabel) {
     for (int j = 0; j < 3; ++j) {
       const int index = 3 * (leg - 1) + j;
       const std::string col = std::to_string(index + 2);
-      gp += "set title 'leg " + std::to_string(leg) + " " + kJointNames[j] + "' offset 0,-0.8\n";
+      gp +=
+          "set title 'leg " + std::to_string(leg) + " " + kJointKindNames[j] + "' offset 0,-0.8\n";
       gp += leg == 6 ? xlabel : "unset xlabel\n";
       gp += index == 0 ? "set key opaque\n" : "unset key\n";
       gp += YRange(all, {index}, kMinSpanRad);

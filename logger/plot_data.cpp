@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "bus/channels.h"
+#include "bus/enum_names.h"
 #include "logger/message_fields.h"
 #include "logger/plot.h"
 #include "logger/plot_time.h"
@@ -15,12 +16,6 @@ namespace hexapod::logger {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string SourceName(int source) {
-  if (source == joint_state_t::SOURCE_SIM) return "sim";
-  if (source == joint_state_t::SOURCE_HARDWARE) return "hardware";
-  return "source " + std::to_string(source);
-}
 
 // Each sample's time on the plot's clock, µs.
 std::vector<double> Times(const internal::RawSeries& raw, TimeBase base,
@@ -108,7 +103,8 @@ PlotData PlotDataBuilder::Finish() const {
       {&status_z_, channels::kGaitStatus},
       {&truth_, channels::kSimTruth}};
   for (const auto& [source, raw] : state_) {
-    streams.push_back({&raw, std::string(channels::kJointState) + " (" + SourceName(source) + ")"});
+    streams.push_back(
+        {&raw, std::string(channels::kJointState) + " (" + bus::JointSourceName(source) + ")"});
   }
   streams.push_back({&imu_, channels::kImu});
   const internal::RawSeries* reference = nullptr;
@@ -144,11 +140,11 @@ PlotData PlotDataBuilder::Finish() const {
   // Sim first, then hardware, then any other source by number.
   for (const int source : {int{joint_state_t::SOURCE_SIM}, int{joint_state_t::SOURCE_HARDWARE}}) {
     if (state_.count(source))
-      data.joint_state.push_back({SourceName(source), samples(state_.at(source))});
+      data.joint_state.push_back({bus::JointSourceName(source), samples(state_.at(source))});
   }
   for (const auto& [source, raw] : state_) {
     if (source != joint_state_t::SOURCE_SIM && source != joint_state_t::SOURCE_HARDWARE) {
-      data.joint_state.push_back({SourceName(source), samples(raw)});
+      data.joint_state.push_back({bus::JointSourceName(source), samples(raw)});
     }
   }
   if (!truth_.empty()) {

@@ -16,7 +16,7 @@ std::string Text(double v) {
 
 namespace {
 
-// Every field of a joint command as (name[_index], exact text, numeric value).
+// Every field of a joint command as (name[_element], exact text, numeric value).
 struct FlatField {
   std::string name;
   std::string text;
@@ -27,18 +27,18 @@ struct FlatField {
 class FlatVisitor {
  public:
   template <class T>
-  void Field(const char* name, const T& value) {
-    Add(name, value);
+  void Field(const char* name, const T& value, Labels labels = {}) {
+    Add(name, value, labels.elements);
   }
   template <class T>
-  void Bool(const char* name, const T& value) {
-    Add(name, value);
+  void Bool(const char* name, const T& value, Labels labels = {}) {
+    Add(name, value, labels.elements);
   }
   std::vector<FlatField> fields;
 
  private:
   template <class T>
-  void Add(const std::string& name, const T& v) {
+  void Add(const std::string& name, const T& v, Elements elements) {
     if constexpr (std::is_same_v<T, std::string>) {
       fields.push_back({name, "\"" + v + "\"", 0, -1});
     } else if constexpr (std::is_arithmetic_v<T>) {
@@ -46,17 +46,12 @@ class FlatVisitor {
                         static_cast<double>(v), -1});
     } else {
       for (size_t i = 0; i < std::size(v); ++i) {
-        Add(name + "_" + std::to_string(i), v[i]);
+        Add(name + "_" + ElementName(elements, i), v[i], Elements::kIndex);
         if (name == "position") fields.back().joint = static_cast<int>(i);
       }
     }
   }
 };
-
-std::string JointName(int joint) {
-  static const char* kNames[3] = {"hip", "knee", "ankle"};
-  return "leg " + std::to_string(joint / 3 + 1) + " " + kNames[joint % 3];
-}
 
 }  // namespace
 
@@ -78,9 +73,6 @@ std::optional<Divergence> Compare(const joint_cmd_t& logged, const joint_cmd_t& 
     d.logged = x.text;
     d.recomputed = y.text;
     d.what = "tick " + std::to_string(logged.tick) + ": " + x.name;
-    if (x.joint >= 0) {
-      d.what += " (" + JointName(x.joint) + ")";
-    }
     d.what += ": logged " + x.text + ", recomputed " + y.text;
     if (x.joint >= 0) d.what += " (difference " + Text(y.value - x.value) + " rad)";
     return d;

@@ -12,7 +12,7 @@ namespace hexapod::logger {
 
 struct Divergence {
   int64_t tick = -1;
-  std::string field;   // e.g. "position_7" or "teleop_seq" ("" when the event is unusable)
+  std::string field;   // e.g. "position_leg3_knee" or "teleop_seq" ("" when the event is unusable)
   int joint = -1;      // 0..17 when the field is a joint position
   std::string logged;  // value as text
   std::string recomputed;

@@ -51,6 +51,7 @@ struct ReplayInput {
 /// Decodes the events replay uses. Undecodable teleop, state and status events are left out
 /// (the controller's shell counted them as rejects); undecodable joint commands are listed.
 /// `ch`: the robot whose channels to use (bus/robot_channels.h; the default robot's bare names).
-ReplayInput IndexLog(const std::vector<LoggedEvent>& events, const bus::RobotChannels& ch = {});
+ReplayInput IndexLog(const std::vector<LoggedEvent>& events,
+                     const bus::RobotChannels& ch = bus::RobotChannels());
 
 }  // namespace hexapod::logger

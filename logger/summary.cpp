@@ -16,7 +16,7 @@ namespace {
 class SequenceVisitor {
  public:
   template <class T>
-  void Field(const char* name, const T& value) {
+  void Field(const char* name, const T& value, Labels = {}) {
     const std::string n = name;
     if constexpr (std::is_integral_v<T>) {
       if (n == "seq") {
@@ -35,7 +35,7 @@ class SequenceVisitor {
     }
   }
   template <class T>
-  void Bool(const char*, const T&) {}
+  void Bool(const char*, const T&, Labels = {}) {}
 
   std::string seq_field;
   int64_t seq = 0;

@@ -10,12 +10,12 @@
 #include <sstream>
 
 #include "robot_model/data_files.h"
+#include "robot_model/joint_names.h"
 #include "servo_driver/control_table.h"
 
 namespace hexapod::servo {
 namespace {
 
-constexpr const char* kJointKinds[kJointsPerLeg] = {"hip", "knee", "ankle"};
 constexpr double kServoTicksPerRad = xl430::kTicksPerRevolution / (2.0 * std::numbers::pi);
 
 [[noreturn]] void Demand(const char* what) {
@@ -99,7 +99,7 @@ int Calibration::JointOfId(uint8_t id) const {
 
 std::string JointName(int joint) {
   return "leg" + std::to_string(joint / kJointsPerLeg + 1) + "." +
-         kJointKinds[joint % kJointsPerLeg];
+         kJointKindNames[joint % kJointsPerLeg];
 }
 
 Calibration ParseCalibration(std::string_view toml_text, std::string_view source,
@@ -209,13 +209,13 @@ Calibration ParseCalibration(std::string_view toml_text, std::string_view source
     if (const toml::node* n = table->get("max")) j.max_rad = r.Number(*n, name + ".max");
     if (j.min_rad < lo) {
       r.Fail(name + ".min", Num(j.min_rad) + " rad is below the robot description's " +
-                                kJointKinds[kind] + " limit " + Num(lo) + " rad (" + robot.source +
-                                ")");
+                                kJointKindNames[kind] + " limit " + Num(lo) + " rad (" +
+                                robot.source + ")");
     }
     if (j.max_rad > hi) {
       r.Fail(name + ".max", Num(j.max_rad) + " rad is above the robot description's " +
-                                kJointKinds[kind] + " limit " + Num(hi) + " rad (" + robot.source +
-                                ")");
+                                kJointKindNames[kind] + " limit " + Num(hi) + " rad (" +
+                                robot.source + ")");
     }
     if (!(j.min_rad < j.max_rad)) {
       r.Fail(name + ".max",

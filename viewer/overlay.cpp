@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "bus/gait_modes.h"
+#include "bus/enum_names.h"
 #include "robot_model/attitude.h"
 
 namespace hexapod::viewer {

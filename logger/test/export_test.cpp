@@ -31,15 +31,17 @@ std::vector<std::string> Split(const std::string& line) {
   return cells;
 }
 
-// The field names a visitor reports, after the two that export adds.
+// The field names a visitor reports, after the two that export adds, with the value name
+// after an enumeration.
 struct FieldNames {
   std::vector<std::string> names{"channel", "log_utime"};
   template <class U>
-  void Field(const char* n, const U&) {
+  void Field(const char* n, const U&, Labels labels = {}) {
     names.push_back(n);
+    if (labels.value_name) names.push_back(std::string(n) + "_name");
   }
   template <class U>
-  void Bool(const char* n, const U&) {
+  void Bool(const char* n, const U&, Labels = {}) {
     names.push_back(n);
   }
 };
@@ -65,6 +67,7 @@ class ExportTest : public ::testing::Test {
       events.push_back(testing::Encode(100 + t, channels::kJointCmd, Command(t)));
       gait_status_t status{};
       status.tick = t;
+      status.mode = gait_status_t::MODE_STANDING;
       status.gait_name = "pair";
       status.lifted[1] = 1;
       status.num_rejects = static_cast<int32_t>(t);
@@ -149,23 +152,26 @@ TEST_F(ExportTest, AllChannelsInLogOrderAsJsonLines) {
     EXPECT_EQ(j["channel"], i % 2 == 0 ? channels::kJointCmd : channels::kGaitStatus) << i;
     EXPECT_EQ(j["log_utime"], (i % 2 == 0 ? 100 : 150) + t);
     EXPECT_EQ(j["tick"], t);
+    if (i % 2 == 1) {
+      EXPECT_EQ(j["mode_name"], "standing") << "an enumeration's value name";
+    }
   }
   EXPECT_NE(diagnostics.str().find("1 events of no known type"), std::string::npos)
       << diagnostics.str();
 }
 
-TEST_F(ExportTest, CsvFlattensArraysWithIndices) {
+TEST_F(ExportTest, CsvNamesJointColumnsAndArraysWithoutNamesByIndex) {
   const auto lines = Lines(Export(channels::kJointCmd, ExportFormat::kCsv));
   ASSERT_EQ(lines.size(), 4u);
   // The sender holds a comma and quotes: quoted CSV; check the header and numbers only.
   EXPECT_EQ(
       lines[0].rfind("channel,log_utime,utime,controller_id,tick,period_s,teleop_seq,teleop_utime,"
-                     "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_0,"
-                     "position_1,",
+                     "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_leg1_hip,"
+                     "position_leg1_knee,position_leg1_ankle,position_leg2_hip,",
                      0),
       0u)
       << lines[0];
-  EXPECT_NE(lines[0].find(",position_17,torque_enable,auth_key_id,auth_epoch,auth_counter,"
+  EXPECT_NE(lines[0].find(",position_leg6_ankle,torque_enable,auth_key_id,auth_epoch,auth_counter,"
                           "auth_tag_0,"),
             std::string::npos);
   EXPECT_EQ(Split(lines[0]).size(), 2u + 10u + 18u + 1u + 3u + 32u);
@@ -187,6 +193,10 @@ TEST_F(ExportTest, CsvVariableLengthArraysTakeTheLongestInstance) {
   EXPECT_NE(lines[1].find(",0,,,,"), std::string::npos) << lines[1];
   EXPECT_NE(lines[1].find(",pair,"), std::string::npos);
   EXPECT_NE(lines[1].find(",false,true,false,"), std::string::npos) << "lifted as booleans";
+  EXPECT_NE(lines[0].find(",mode,mode_name,gait_name,"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find(",lifted_leg1,lifted_leg2,"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find(",body_offset_z,body_offset_roll,"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find(",2,standing,pair,"), std::string::npos) << lines[1];
 }
 
 TEST_F(ExportTest, UnknownOrMissingChannelIsAClearError) {

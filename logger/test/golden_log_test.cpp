@@ -65,7 +65,7 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
   ASSERT_TRUE(r.first.has_value());
   EXPECT_EQ(r.first->tick, tick);
   EXPECT_EQ(r.first->joint, 4);
-  EXPECT_NE(r.first->what.find("leg 2 knee"), std::string::npos) << r.first->what;
+  EXPECT_NE(r.first->what.find("position_leg2_knee"), std::string::npos) << r.first->what;
 }
 
 INSTANTIATE_TEST_SUITE_P(TestsData, GoldenLogTest,

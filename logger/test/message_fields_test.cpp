@@ -74,11 +74,11 @@ std::string LcmTypeName() {
 class ShapeRecorder {
  public:
   template <class T>
-  void Field(const char* name, const T& value) {
+  void Field(const char* name, const T& value, Labels = {}) {
     Add(name, value, false);
   }
   template <class T>
-  void Bool(const char* name, const T& value) {
+  void Bool(const char* name, const T& value, Labels = {}) {
     Add(name, value, true);
   }
   std::vector<FieldShape> fields;
@@ -137,6 +137,53 @@ TEST(MessageFieldsTest, VisitorsNameEveryFieldWithItsTypeAndShape) {
     return false;
   });
   EXPECT_EQ(checked, static_cast<int>(lcm.size()));
+}
+
+// Checks that each array's element names fit its length exactly (a name for every element,
+// none to spare) and that value names go only on integer scalars.
+class LabelChecker {
+ public:
+  explicit LabelChecker(std::string type) : type_(std::move(type)) {}
+  template <class T>
+  void Field(const char* name, const T&, Labels labels = {}) {
+    if constexpr (std::is_array_v<T>) {
+      if (labels.elements == Elements::kIndex) return;
+      const size_t n = std::extent_v<T>;
+      EXPECT_NE(ElementName(labels.elements, n - 1), std::to_string(n - 1)) << type_ << "." << name;
+      EXPECT_EQ(ElementName(labels.elements, n), std::to_string(n)) << type_ << "." << name;
+      ++labelled;
+    } else {
+      EXPECT_EQ(labels.elements, Elements::kIndex) << type_ << "." << name << " is no array";
+      if (labels.value_name) {
+        EXPECT_TRUE(std::is_integral_v<T>) << type_ << "." << name;
+        ++labelled;
+      }
+    }
+  }
+  template <class T>
+  void Bool(const char* name, const T& value, Labels labels = {}) {
+    Field(name, value, labels);
+  }
+  int labelled = 0;
+
+ private:
+  std::string type_;
+};
+
+TEST(MessageFieldsTest, ElementNamesFitTheirArrays) {
+  int labelled = 0;
+  ForEachMessageType([&]<class T>(const char*) {
+    LabelChecker checker(T::getTypeName());
+    VisitFields(T{}, checker);
+    labelled += checker.labelled;
+    return false;
+  });
+  EXPECT_EQ(labelled, 28);
+  EXPECT_EQ(ElementName(Elements::kJoints, 0), "leg1_hip");
+  EXPECT_EQ(ElementName(Elements::kJoints, 17), "leg6_ankle");
+  EXPECT_EQ(ElementName(Elements::kLegXyz, 5), "leg2_z");
+  EXPECT_EQ(ElementName(Elements::kPose, 3), "roll");
+  EXPECT_EQ(ElementName(Elements::kIndex, 7), "7");
 }
 
 TEST(MessageFieldsTest, ChannelAndFingerprintDetectTheType) {

@@ -25,7 +25,7 @@ rc=$?
 set -e
 echo "$out"
 [ "$rc" -eq 1 ] || fail "changed foot height: exit $rc, expected 1"
-grep -qE "first divergence: tick [0-9]+: position_[0-9]+ \(leg [1-6] (hip|knee|ankle)\): logged .* recomputed" <<<"$out" ||
+grep -qE "first divergence: tick [0-9]+: position_leg[1-6]_(hip|knee|ankle): logged .* recomputed" <<<"$out" ||
   fail "no divergence report: $out"
 
 "$bin/hexapod-log" --config "$work/changed.toml" replay "$src/tests/data/walk_straight.lcmlog" \

@@ -83,8 +83,8 @@ TEST_P(ReplayTest, OneFlippedByteInALoggedCommandIsReported) {
   ASSERT_TRUE(r.first.has_value());
   EXPECT_EQ(r.first->tick, cmd.tick);
   EXPECT_EQ(r.first->joint, 7);
-  EXPECT_EQ(r.first->field, "position_7");
-  EXPECT_NE(r.first->what.find("leg 3 knee"), std::string::npos) << r.first->what;
+  EXPECT_EQ(r.first->field, "position_leg3_knee");
+  EXPECT_NE(r.first->what.find("position_leg3_knee"), std::string::npos) << r.first->what;
   EXPECT_NE(FormatReplay(r).find("first divergence: tick " + std::to_string(cmd.tick)),
             std::string::npos);
   // ... and within a tolerance of 1e-9 rad it is accepted (one ulp of ~1 rad is 2e-16).

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "robot_model/description.h"
+#include "robot_model/joint_names.h"
 #include "robot_model/kinematics.h"
 
 namespace hexapod {
@@ -110,10 +111,9 @@ TEST(UrdfTest, CarriesTheDescriptionsLinksLimitsAndMasses) {
   EXPECT_EQ(model->getName(), d.name);
   EXPECT_EQ(model->links_.size(), 1u + 4 * kNumLegs);
   EXPECT_EQ(model->joints_.size(), 4u * kNumLegs);
-  static constexpr const char* kJoint[3] = {"hip", "knee", "ankle"};
   for (int leg = 1; leg <= kNumLegs; ++leg) {
     for (int j = 0; j < 3; ++j) {
-      const auto joint = model->getJoint("leg" + std::to_string(leg) + "_" + kJoint[j]);
+      const auto joint = model->getJoint(JointName(3 * (leg - 1) + j));
       ASSERT_TRUE(joint);
       EXPECT_EQ(joint->type, urdf::Joint::REVOLUTE);
       EXPECT_EQ(joint->limits->lower, d.joint_min_rad[j]);

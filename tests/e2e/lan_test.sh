@@ -81,7 +81,7 @@ grep -q '"teleop_auth_unsigned"' "$work/s2_status.json" || { cat "$work/s2_statu
 grep -q '"teleop_auth_wrong_key"' "$work/s2_status.json" || fail "the controller did not count teleop under another key"
 # Only the signed teleop moved it: forward, not sideways.
 "$bin/hexapod-log" export "$work/s2/mission.lcmlog" --channel HEXAPOD_SIM_TRUTH --format csv >"$work/truth.csv"
-side=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "position_1") y = i; next }
+side=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "position_y") y = i; next }
                 NR == 2 { y0 = $y } { last = $y } END { d = last - y0; if (d < 0) d = -d; print d }' "$work/truth.csv")
 awk -v s="$side" 'BEGIN { exit !(s < 0.02) }' || fail "the robot moved $side m sideways: it obeyed an intruder"
 "$bin/hexapod-log" replay "$work/s2/mission.lcmlog" >"$work/replay_s2.txt" || { cat "$work/replay_s2.txt"; fail "the log with refused teleop does not replay"; }
@@ -174,7 +174,7 @@ echo "servo 2's goals while both controllers ran: $goals"
 [ "$(sort -u "$work/goals.txt" | wc -l)" -eq 1 ] || fail "the goals changed while both controllers ran: $goals"
 # ... although the second commanded another pose: leg 1's knee, each controller's last command.
 "$bin/hexapod-log" export "$work/c/servo.lcmlog" --channel HEXAPOD_JOINT_CMD --format csv >"$work/cmds.csv"
-knees=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "controller_id") c = i; if ($i == "position_1") k = i }; next }
+knees=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "controller_id") c = i; if ($i == "position_leg1_knee") k = i }; next }
                  { last[$c] = $k } END { printf "%.3f %.3f", last[161], last[178] }' "$work/cmds.csv")
 echo "leg 1 knee, last command of each controller: $knees rad"
 awk -v a="${knees% *}" -v b="${knees#* }" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d > 0.1) }' ||

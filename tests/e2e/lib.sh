@@ -20,7 +20,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 # Prints "ticks=N max_step=X".
 check_joint_cmds() {
   "$bin/hexapod-log" export "$1" --channel HEXAPOD_JOINT_CMD --format csv | awk -F, -v lim="$2" '
-    NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "tick") t = i; if ($i == "position_0") p = i }; next }
+    NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "tick") t = i; if ($i == "position_leg1_hip") p = i }; next }
     {
       n++
       if (have) {

@@ -33,7 +33,7 @@ awk -v t="$tilt" 'BEGIN { exit !(t < 0.2) }' || fail "robot tilted $tilt rad"
 # The restarted controller starts its ticks afresh: check each run's commands separately
 # for the step limit by splitting at tick resets.
 "$bin/hexapod-log" export "$work/mission.lcmlog" --channel HEXAPOD_JOINT_CMD --format csv | awk -F, -v lim="$(max_joint_step)" '
-  NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "tick") t = i; if ($i == "position_0") p = i }; next }
+  NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "tick") t = i; if ($i == "position_leg1_hip") p = i }; next }
   { if (have) for (j = 0; j < 18; j++) { d = $(p + j) - prev[j]; if (d < 0) d = -d; if (d > max) max = d }
     if (have && $t <= last) resets++
     for (j = 0; j < 18; j++) prev[j] = $(p + j); last = $t; have = 1; n++ }
