@@ -79,7 +79,13 @@ esac
 for _ in $(seq 50); do [ -e "$work/tty" ] && break; sleep 0.1; done
 start servo "$bin/hexapod-servo" --port "$work/tty" --ramp-time 1
 start twin "$bin/hexapod-twin-compare" --report-every 3600 --json "$work/twin.json"
-DISPLAY=":$(cat "$work/display")" start viewer "$bin/hexapod-view" --width 320 --height 240 --fps 20
+# In a sanitizer build the viewer's leak check is off, as in hexapod_view_test: Mesa's llvmpipe
+# (dlclosed before the check, so its frames show as unknown) and SDL's D-Bus connection keep
+# about 1 MB that they never free. With the driver kept loaded (LD_PRELOAD) every reported
+# allocation is inside swrast_dri.so or libdbus-1.so; the viewer's own code is leak-checked by
+# its unit tests.
+DISPLAY=":$(cat "$work/display")" ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+  start viewer "$bin/hexapod-view" --width 320 --height 240 --fps 20
 sleep 4  # standing up, walking, servo ramp done
 
 channels=(HEXAPOD_TELEOP HEXAPOD_JOINT_STATE HEXAPOD_IMU HEXAPOD_JOINT_CMD HEXAPOD_SIM_TRUTH
