@@ -1,4 +1,5 @@
 // hexapod-mission-report LOG: the main job's summary of a recorded mission.
+// hexapod-mission-report --live: a progress line while a mission runs, from the bus.
 
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -8,18 +9,16 @@
 #include "bus/channels.h"
 #include "bus/decode.h"
 #include "bus/flags.h"
+#include "bus/inbox.h"
+#include "bus/lcm_shell.h"
+#include "bus/robot_channels.h"
+#include "launch/mission_progress.h"
 #include "launch/mission_report.h"
 #include "logger/log_reader.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{
-      "hexapod-mission-report: distance, speed, tilt, feet in contact during body poses and "
-      "rejected messages of a recorded simulator run."};
-  std::string log_path, json_path;
-  app.add_option("LOG", log_path, "LCM log of the run")->required()->check(CLI::ExistingFile);
-  app.add_option("--json", json_path, "Also write the figures to this file as JSON");
-  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
+namespace {
 
+int ReportLog(const std::string& log_path, const std::string& json_path) {
   std::unique_ptr<hexapod::logger::LogReader> log;
   try {
     log = std::make_unique<hexapod::logger::LogReader>(log_path);
@@ -54,4 +53,62 @@ int main(int argc, char** argv) {
   if (malformed) std::cout << "  undecodable events in the log: " << malformed << "\n";
   if (!json_path.empty()) std::ofstream(json_path) << hexapod::launch::ReportJson(report) << "\n";
   return 0;
+}
+
+// Prints a progress line every `every_s` of sim time until SIGINT/SIGTERM, then the last one.
+int FollowBus(const hexapod::bus::BusFlags& bus_flags, double every_s) {
+  std::unique_ptr<lcm::LCM> lcm;
+  try {
+    lcm.reset(hexapod::bus::OpenLcm(bus_flags.lcm_url));
+  } catch (const std::exception& e) {
+    std::cerr << "hexapod-mission-report: " << e.what() << "\n";
+    return 1;
+  }
+  const hexapod::bus::RobotChannels ch(bus_flags.robot);
+  hexapod::launch::MissionProgress progress(every_s);
+  hexapod::bus::Inbox<hexapod::sim_truth_t> truths(*lcm, ch(hexapod::channels::kSimTruth),
+                                                   [&](const hexapod::sim_truth_t& t) {
+                                                     if (auto line = progress.OnTruth(t))
+                                                       std::cout << *line << std::endl;
+                                                   });
+  hexapod::bus::Inbox<hexapod::gait_status_t> statuses(
+      *lcm, ch(hexapod::channels::kGaitStatus),
+      [&](const hexapod::gait_status_t& s) { progress.OnStatus(s); });
+  hexapod::bus::InstallStopHandlers();
+  while (!hexapod::bus::StopRequested()) hexapod::bus::HandleFor(*lcm, 100);
+  const std::string last = progress.Line();
+  std::cout << (last.empty() ? "no simulator state seen" : "end: " + last) << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "hexapod-mission-report: distance, speed, tilt, feet in contact during body poses and "
+      "rejected messages of a recorded simulator run; with --live, a progress line while one "
+      "runs."};
+  std::string log_path, json_path;
+  bool live = false;
+  double every_s = 5;
+  hexapod::bus::BusFlags bus_flags;
+  auto* log_opt = app.add_option("LOG", log_path, "LCM log of the run")->check(CLI::ExistingFile);
+  app.add_option("--json", json_path, "Also write the figures to this file as JSON")
+      ->needs(log_opt);
+  auto* live_opt = app.add_flag("--live", live,
+                                "Follow the bus instead: print a progress line every --every "
+                                "seconds of sim time until SIGINT/SIGTERM");
+  live_opt->excludes(log_opt);
+  app.add_option("--every", every_s, "With --live: seconds of sim time between progress lines")
+      ->check(hexapod::bus::FiniteRange(0.1, 3600.0))
+      ->needs(live_opt)
+      ->capture_default_str();
+  hexapod::bus::AddBusFlags(app, &bus_flags);
+  if (auto exit_code = hexapod::bus::ParseFlags(app, argc, argv)) return *exit_code;
+  if (live) return FollowBus(bus_flags, every_s);
+  if (log_path.empty()) {
+    std::cerr << "hexapod-mission-report: give a LOG, or --live to follow the bus\n";
+    return 2;
+  }
+  return ReportLog(log_path, json_path);
 }

@@ -45,9 +45,12 @@ if [ "$mode" = gamepad ]; then
   "$bin/hexapod-launch" sim --var log_dir="$out" 2>&1 | tee "$out/launch.log" || true
   log=$(ls -t "$out"/*.lcmlog | head -1)
 else
-  "$bin/hexapod-launch" sim-mission --var script="$script" --var log_dir="$out" \
-      --var summary="$out/sim-summary.json" >"$out/launch.log" 2>&1 || {
-    tail -40 "$out/launch.log"; echo "main job: the launch failed (log above, all of it in $out/launch.log)"; exit 1; }
+  # The whole launch output goes to launch.log, its progress lines also to the terminal.
+  if ! "$bin/hexapod-launch" sim-mission --var script="$script" --var log_dir="$out" \
+      --var summary="$out/sim-summary.json" 2>&1 | tee "$out/launch.log" |
+    { grep --line-buffered '^\[progress\] t ' | sed -u 's/^\[progress\] /  /' || true; }; then
+    tail -40 "$out/launch.log"; echo "main job: the launch failed (log above, all of it in $out/launch.log)"; exit 1
+  fi
   grep '^\[launch\]' "$out/launch.log" | sed 's/^/  /'
   log="$out/mission.lcmlog"
 fi

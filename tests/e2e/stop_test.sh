@@ -14,7 +14,7 @@ elapsed=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.2f", e - s 
 grep '^\[launch\]' "$work/launch.log"
 awk -v e="$elapsed" 'BEGIN { exit !(e < 5) }' || fail "stopping took $elapsed s"
 order=$(sed -n 's/^\[launch\] stopping //p' "$work/launch.log" | tr '\n' ' ')
-[ "$order" = "teleop gait sim logger " ] || fail "stop order: $order"
+[ "$order" = "progress teleop gait sim logger " ] || fail "stop order: $order"
 "$bin/hexapod-log" summary "$work/mission.lcmlog" >"$work/summary.txt" || fail "log unreadable"
 grep -q HEXAPOD_JOINT_CMD "$work/summary.txt" || fail "no joint commands in the log"
 check_joint_cmds "$work/mission.lcmlog" "$(max_joint_step)" || fail "joint commands not continuous"
