@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "bus/enum_names.h"
+#include "bus/gait_activity.h"
 #include "bus/int_arith.h"
 
 namespace hexapod::launch {
@@ -28,16 +28,7 @@ std::string MissionProgress::Line() const {
   int64_t rejected = 0;
   for (const auto& [reason, count] : r.rejects) rejected = bus::SaturatingAdd(rejected, count);
   std::string doing = "no controller status yet";
-  if (have_status_) {
-    doing = bus::GaitModeName(status_.mode);
-    if (status_.walking) {
-      doing += ", walking (" + status_.gait_name + " gait, phase " +
-               std::to_string(status_.phase + 1) + " of " + std::to_string(status_.num_phases) +
-               ")";
-    }
-    if (status_.deadman) doing += ", deadman";
-    if (status_.estop) doing += ", e-stop";
-  }
+  if (have_status_) doing = bus::GaitActivity(status_);
   char figures[160];
   std::snprintf(figures, sizeof figures, "t %.1f s: %.3f m from the start (path %.3f m), ",
                 r.duration_s, r.distance_m, r.path_length_m);

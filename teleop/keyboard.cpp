@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string_view>
 
+#include "bus/enum_names.h"
+
 namespace hexapod::teleop {
 namespace {
 
@@ -205,15 +207,14 @@ std::string KeyboardHelp() {
 }
 
 std::string DescribeCommand(const teleop_cmd_t& c) {
-  static const char* kModes[] = {"-", "stand", "sit", "ESTOP", "release", "reset"};
-  const char* mode = (c.mode_request >= 0 && c.mode_request <= 5) ? kModes[c.mode_request] : "?";
+  const std::string mode = bus::ModeRequestName(c.mode_request);
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "walk %+.3f %+.3f m  turn %+.2f  body z %+.3f r %+.2f p %+.2f y %+.2f  "
                 "stride %.3f foot %.4f gait %s  mode %s",
                 c.walk_m[0], c.walk_m[1], c.yaw_rate, c.body_velocity[2], c.body_angular_rate[0],
                 c.body_angular_rate[1], c.body_angular_rate[2], c.stride_m, c.foot_height_m,
-                c.gait_name.empty() ? "-" : c.gait_name.c_str(), mode);
+                c.gait_name.empty() ? "-" : c.gait_name.c_str(), mode.c_str());
   return buf;
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "bus/channels.h"
+#include "bus/gait_activity.h"
+#include "bus/inbox.h"
 #include "bus/lcm_shell.h"
 #include "teleop/keyboard.h"
 #include "teleop/publish_schedule.h"
@@ -60,6 +62,13 @@ int RunKeyboard(RunContext& ctx) {
   bool published_any = false;
   double last_s = 0;
   std::string last_status;
+  // The controller's state, shown after the command (the robot's answer to the keys).
+  std::string robot = "robot: no controller status yet";
+  bus::Inbox<gait_status_t> statuses(*ctx.lcm, ctx.gait_status_channel,
+                                     [&](const gait_status_t& s) {
+                                       robot = "robot: " + bus::GaitActivity(s);
+                                       if (!s.reason.empty()) robot += " (" + s.reason + ")";
+                                     });
   while (!ctx.stop() && !state.quit) {
     const double t = clock.Now();
     AdvanceKeyboard(ctx.mapping, t - last_s, &state);
@@ -72,15 +81,17 @@ int RunKeyboard(RunContext& ctx) {
       published_any = true;
       changed = false;
     }
-    const std::string status = DescribeCommand(state.command);
+    const std::string status = DescribeCommand(state.command) + "  | " + robot;
     if (status != last_status) {
       std::cerr << "\r\033[K" << status << std::flush;
       last_status = status;
     }
     const double wait_s = schedule.NextDue(changed) - clock.Now();
-    pollfd pfd{STDIN_FILENO, POLLIN, 0};
-    const int ready = poll(&pfd, 1, wait_s <= 0 ? 0 : static_cast<int>(std::ceil(wait_s * 1000)));
-    if (ready <= 0) continue;
+    pollfd fds[2] = {{STDIN_FILENO, POLLIN, 0}, {ctx.lcm->getFileno(), POLLIN, 0}};
+    const int ready = poll(fds, 2, wait_s <= 0 ? 0 : static_cast<int>(std::ceil(wait_s * 1000)));
+    if (ready > 0 && (fds[1].revents & POLLIN)) ctx.lcm->handleTimeout(0);
+    const pollfd& pfd = fds[0];
+    if (ready <= 0 || !(pfd.revents & (POLLIN | POLLHUP | POLLERR | POLLNVAL))) continue;
     if (pfd.revents & (POLLHUP | POLLERR | POLLNVAL) && !(pfd.revents & POLLIN)) break;
     unsigned char buf[64];
     const ssize_t n = read(STDIN_FILENO, buf, sizeof buf);

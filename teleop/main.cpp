@@ -80,6 +80,7 @@ int Main(int argc, char** argv) {
   TeleopPublisher pub(*lcm, o.sender, ch, std::move(signer));
   ctx.lcm = lcm.get();
   ctx.pub = &pub;
+  ctx.gait_status_channel = ch(channels::kGaitStatus);
   bus::InstallStopHandlers();
   std::signal(SIGHUP, OnHangup);
   std::signal(SIGPIPE, SIG_IGN);

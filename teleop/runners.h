@@ -14,6 +14,7 @@
 #include "bus/auth.h"
 #include "bus/publisher.h"
 #include "bus/robot_channels.h"
+#include "hexapod/gait_status_t.hpp"
 #include "hexapod/gamepad_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "teleop/command_script.h"
@@ -44,6 +45,7 @@ class TeleopPublisher {
 struct RunContext {
   lcm::LCM* lcm = nullptr;
   TeleopPublisher* pub = nullptr;
+  std::string gait_status_channel;  // keyboard mode shows the controller's state from it
   MappingConfig mapping;
   GaitLimits limits;
   double period_s = 0.02;         // the fixed publish rate

@@ -32,6 +32,7 @@
 
 #include "bus/channels.h"
 #include "bus/lcm_shell.h"
+#include "hexapod/gait_status_t.hpp"
 #include "hexapod/gamepad_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
@@ -610,6 +611,22 @@ TEST_F(TeleopProcessTest, KeyboardModeThroughAPseudoTerminal) {
   expect(
       "R", [](const teleop_cmd_t& m) { return m.mode_request == teleop_cmd_t::MODE_RESET; },
       "R: reset");
+  // The status line shows the controller's state from its status messages.
+  gait_status_t status{};
+  status.mode = gait_status_t::MODE_STANDING;
+  status.walking = 1;
+  status.gait_name = "tripod";
+  status.phase = 1;
+  status.num_phases = 2;
+  bus.lcm().publish(channels::kGaitStatus, &status);
+  const double until = MonoS() + 3;
+  while (MonoS() < until &&
+         pty.Output().find("robot: standing, walking (tripod gait, phase 2 of 2)") ==
+             std::string::npos) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_THAT(pty.Output(), HasSubstr("robot: standing, walking (tripod gait, phase 2 of 2)"));
+  EXPECT_THAT(pty.Output(), HasSubstr("| robot: no controller status yet"));
   pty.Type("?");
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   pty.Type("Q");
