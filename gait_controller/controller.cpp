@@ -83,6 +83,7 @@ void Controller::OnTeleop(const TeleopInput& m) {
   holder_seq_.Record(m.seq);
   active_ = m;
   have_command_ = true;
+  deadman_fired_ = false;
   recorded_ = m;
   have_recorded_ = true;
   new_teleop_ = true;
@@ -207,6 +208,7 @@ void Controller::UpdateLockAndDeadman(int64_t tick) {
     reason_ = "deadman: no teleop command for " + std::to_string(tick - teleop_tick_) +
               " ticks (limit " + std::to_string(config_.deadman_ticks) +
               "), walking stopped, body frozen";
+    deadman_fired_ = true;
   }
   deadman_ = !have_command_;
   if (deadman_) armed_ = false;
@@ -318,7 +320,7 @@ ControllerStatus Controller::Status() const {
   s.awaiting_touchdown = !estop_ && core_.awaiting_touchdown();  // the core does not step in e-stop
   s.touchdown_wait_count = core_.touchdown_wait_count();
   s.touchdown_timeout_count = core_.touchdown_timeout_count();
-  s.deadman = deadman_;
+  s.deadman = deadman_fired_;
   s.estop = estop_;
   s.active_sender = holder_;
   s.reason = reason_;

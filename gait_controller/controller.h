@@ -92,10 +92,11 @@ class Controller {
   TeleopInput active_{};    // last accepted command of the holder
   TeleopInput recorded_{};  // last accepted teleop message (named in the joint targets)
   bool have_recorded_ = false;
-  bool new_teleop_ = false;  // accepted since the last tick
-  int64_t teleop_tick_ = 0;  // tick at which the last new seq was seen
-  bool armed_ = false;       // a neutral command has been seen since the lock/deadman
-  bool deadman_ = true;
+  bool new_teleop_ = false;     // accepted since the last tick
+  int64_t teleop_tick_ = 0;     // tick at which the last new seq was seen
+  bool armed_ = false;          // a neutral command has been seen since the lock/deadman
+  bool deadman_ = true;         // no live teleop command: hold still
+  bool deadman_fired_ = false;  // the timeout cut a command stream (published as `deadman`)
   bool released_ = false;
   std::string reason_;
 

@@ -209,6 +209,20 @@ TEST(ControllerTest, SettingsMessageRoundTripsAndBadValuesAreRefused) {
   }
 }
 
+TEST(ControllerTest, NoDeadmanBeforeTheFirstCommandNorAfterARelease) {
+  Rig r;  // ticked once, with no teleop yet (a lockstep run's tick 0)
+  gait_status_t s = r.c.Status();
+  EXPECT_FALSE(s.deadman);
+  EXPECT_EQ(s.reason, "no teleop command yet");
+  r.Send(0);
+  r.Step();
+  r.Send(0, teleop_cmd_t::MODE_RELEASE);
+  r.Step();
+  s = r.c.Status();
+  EXPECT_FALSE(s.deadman);
+  EXPECT_NE(s.reason.find("released"), std::string::npos) << s.reason;
+}
+
 TEST(ControllerTest, DeadmanStopsWalkingAndNeedsANeutralCommandToResume) {
   Rig r;
   r.Send(0);
@@ -228,6 +242,7 @@ TEST(ControllerTest, DeadmanStopsWalkingAndNeedsANeutralCommandToResume) {
   // A walking command alone does not restart it...
   for (t = 0; t < 20; ++t) r.Send(0.04), r.Step();
   EXPECT_FALSE(r.c.Status().walking);
+  EXPECT_FALSE(r.c.Status().deadman) << "commands arrive again";
   // ...a neutral one first does.
   r.Send(0), r.Step();
   for (t = 0; t < 3; ++t) r.Send(0.04), r.Step();

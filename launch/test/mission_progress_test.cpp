@@ -30,6 +30,7 @@ TEST(MissionProgressTest, OneLinePerPeriodOfSimTime) {
   s.gait_name = "pair";
   s.phase = 1;
   s.num_phases = 2;
+  s.awaiting_touchdown = 1;
   s.num_rejects = 1;
   s.reject_reason = {"stale"};
   s.reject_count = {4};
@@ -45,7 +46,7 @@ TEST(MissionProgressTest, OneLinePerPeriodOfSimTime) {
   EXPECT_EQ(lines, 2) << "at 5 s and 10 s";
   EXPECT_EQ(last,
             "t 10.0 s: 1.000 m from the start (path 1.000 m), standing, walking (pair gait, "
-            "phase 2 of 2), max tilt 0.000 rad, 4 rejected");
+            "phase 2 of 2), waiting for touch-down, max tilt 0.000 rad, 4 rejected");
   EXPECT_NE(p.Line().find("t 12.0 s: 1.200 m"), std::string::npos) << p.Line();
 }
 
