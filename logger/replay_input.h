@@ -45,10 +45,12 @@ struct ReplayInput {
   std::vector<Indexed<StatusStamp>> statuses;  // the decodable ones
   std::optional<gait_config_t> gait_config;    // the first decodable HEXAPOD_GAIT_CONFIG
   std::vector<size_t> undecodable_cmds;        // events on HEXAPOD_JOINT_CMD that do not decode
-  int64_t other_controller_cmds = 0;           // commands of another controller than the first
+  int64_t other_controller_cmds = 0;           // commands of another controller than the one
+                                               // replayed (IndexLog)
 };
 
-/// Decodes the events replay uses. Undecodable teleop, state and status events are left out
+/// Decodes the events replay uses, of one controller: the first to publish a status, else the
+/// first to command. Undecodable teleop, state and status events are left out
 /// (the controller's shell counted them as rejects); undecodable joint commands are listed.
 /// `ch`: the robot whose channels to use (bus/robot_channels.h; the default robot's bare names).
 ReplayInput IndexLog(const std::vector<LoggedEvent>& events,

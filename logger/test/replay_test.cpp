@@ -54,6 +54,22 @@ TEST_P(ReplayTest, ReplaysEveryCommandBitForBit) {
   EXPECT_EQ(r.startup_ticks, 0) << "a joint state precedes the first command";
 }
 
+TEST_P(ReplayTest, ACommandOfAnotherProgramBeforeTheControllersFirstIsLeftOut) {
+  // hexapod-pose-cmd or a played-back log on the bus: joint commands of another controller id,
+  // and no status. The controller replayed is the one whose status the log has.
+  const size_t first = CommandEvent(0);
+  joint_cmd_t intruder{};
+  intruder.controller_id = 999;
+  intruder.tick = 0;
+  log_.insert(log_.begin() + static_cast<std::ptrdiff_t>(first),
+              testing::Encode(log_[first].utime - 1, channels::kJointCmd, intruder));
+  testing::WriteLog(path_, log_);
+  const ReplayResult r = Run(path_);
+  EXPECT_TRUE(r.ok()) << FormatReplay(r);
+  EXPECT_EQ(r.identical, 260);
+  EXPECT_EQ(r.other_controller_cmds, 1);
+}
+
 TEST_P(ReplayTest, WalkingReallyHappensInTheLog) {
   // Guards the test itself: a run that never walks would replay trivially.
   int lifted_ticks = 0;
