@@ -38,7 +38,7 @@ endif()
 # The main job's mission summary.
 add_library(hexapod_mission_report STATIC mission_report.cpp mission_progress.cpp)
 target_include_directories(hexapod_mission_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_mission_report PUBLIC hexapod_lcmtypes PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hexapod_mission_report PUBLIC hexapod_lcmtypes PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_executable(hexapod-mission-report mission_report_main.cpp)
 target_link_libraries(hexapod-mission-report PRIVATE hexapod_mission_report hexapod_log_files hexapod_flags hexapod_bus)
 install(TARGETS hexapod-mission-report COMPONENT common)

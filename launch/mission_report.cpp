@@ -6,19 +6,10 @@
 #include <sstream>
 
 #include "bus/int_arith.h"
+#include "robot_model/attitude.h"
 
 namespace hexapod::launch {
 namespace {
-
-double Tilt(const double q[4]) {
-  // Body z in the world: third column of R(q); its z component is 1 - 2(x^2 + y^2).
-  const double zz = 1 - 2 * (q[1] * q[1] + q[2] * q[2]);
-  return std::acos(std::clamp(zz, -1.0, 1.0));
-}
-
-double Yaw(const double q[4]) {
-  return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
-}
 
 bool BodyOffset(const gait_status_t& s) {
   for (double v : s.body_offset)
@@ -47,8 +38,8 @@ void MissionReporter::OnTruth(const sim_truth_t& t) {
   report_.distance_m =
       std::hypot(t.position[0] - first_.position[0], t.position[1] - first_.position[1]);
   report_.max_tilt_rad = std::max(report_.max_tilt_rad, Tilt(t.orientation));
-  report_.heading_change_rad =
-      std::remainder(Yaw(t.orientation) - Yaw(first_.orientation), 2 * M_PI);
+  report_.heading_change_rad = std::remainder(
+      RollPitchYaw(t.orientation)[2] - RollPitchYaw(first_.orientation)[2], 2 * M_PI);
   report_.walking_speed_m_s =
       report_.walking_time_s > 0 ? walking_path_m_ / report_.walking_time_s : 0;
   if (have_status_ && status_.mode == gait_status_t::MODE_STANDING && !status_.walking &&

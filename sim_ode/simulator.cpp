@@ -4,22 +4,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "robot_model/attitude.h"
+
 namespace hexapod::sim {
 namespace {
 
 constexpr double kGravity = 9.81;           // m/s^2, as in the ODE world
 constexpr double kEarthRadius = 6378137.0;  // m, WGS84 equatorial (local flat-earth GPS)
 constexpr double kPi = std::numbers::pi;
-
-double Yaw(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
-
-double Tilt(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d z = q * Eigen::Vector3d::UnitZ();
-  return std::acos(std::clamp(z.z(), -1.0, 1.0));
-}
 
 }  // namespace
 
@@ -47,7 +39,7 @@ Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, Sta
   start_position_ = body.position;
   model_ = std::make_unique<OdeModel>(robot, config, body, start_q_);
 
-  last_yaw_ = Yaw(body.orientation);
+  last_yaw_ = RollPitchYaw(body.orientation)[2];
   stats_.min_height_m = stats_.max_height_m = body.position.z();
   Observe(Eigen::Vector3d::Zero());
 }
@@ -116,7 +108,7 @@ void Simulator::StepPeriod() {
   stats_.sim_time_s = time_s();
   stats_.distance_m += (pose.position - p0).head<2>().norm();
   stats_.displacement_m = (pose.position - start_position_).head<2>();
-  const double yaw = Yaw(pose.orientation);
+  const double yaw = RollPitchYaw(pose.orientation)[2];
   stats_.heading_change_rad += std::remainder(yaw - last_yaw_, 2 * kPi);
   last_yaw_ = yaw;
   stats_.max_tilt_rad = std::max(stats_.max_tilt_rad, Tilt(pose.orientation));
@@ -183,8 +175,8 @@ void Simulator::Observe(const Eigen::Vector3d& mean_accel_world) {
   const Eigen::Vector3d mag = noisy3(config_.compass, body_from_world * field_world);
   imu.magnetic = mag.norm() > 0 ? Eigen::Vector3d(mag.normalized())
                                 : Eigen::Vector3d(body_from_world * field_world);
-  imu.compass_heading =
-      std::remainder(noisy(config_.compass, Yaw(t.body.orientation) - kPi / 2), 2 * kPi);
+  imu.compass_heading = std::remainder(
+      noisy(config_.compass, RollPitchYaw(t.body.orientation)[2] - kPi / 2), 2 * kPi);
 
   // GPS on its own, slower schedule.
   if (tick_ % gps_every_ticks_ == 0) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "robot_model/attitude.h"
 #include "sweep/stability_margin.h"
 
 namespace hexapod::sweep {
@@ -14,19 +15,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kGravity = 9.81;    // m/s^2, as in the simulator
 constexpr double kAirborneM = 1e-3;  // clearance above which a foot is in the air (walking_test)
-
-double Yaw(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
-
-// Roll and pitch (Z-Y-X convention, rad) of a unit quaternion, as hexapod-log plot draws them.
-std::pair<double, double> RollPitch(const Eigen::Quaterniond& q) {
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
-  return {roll, pitch};
-}
 
 }  // namespace
 
@@ -66,7 +54,7 @@ MetricsRecorder::MetricsRecorder(const RobotDescription& robot, const sim::Simul
     : robot_(robot), slip_(robot.foot_radius_m) {
   const sim::Truth& t = sim.observation().truth;
   start_position_ = last_position_ = t.body.position;
-  start_yaw_ = last_yaw_ = Yaw(t.body.orientation);
+  start_yaw_ = last_yaw_ = RollPitchYaw(t.body.orientation)[2];
   min_height_m_ = std::numeric_limits<double>::infinity();
   max_height_m_ = -std::numeric_limits<double>::infinity();
   m_.min_stability_margin_m = std::numeric_limits<double>::infinity();
@@ -76,7 +64,7 @@ void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& tele
                              const gait_status_t& st) {
   const sim::Truth& t = sim.observation().truth;
   const double dt = sim.period_s();
-  const double yaw = Yaw(t.body.orientation);
+  const double yaw = RollPitchYaw(t.body.orientation)[2];
   yaw_turned_ += std::remainder(yaw - last_yaw_, 2 * std::numbers::pi);
   last_yaw_ = yaw;
   const double step_m = (t.body.position - last_position_).head<2>().norm();
@@ -109,9 +97,9 @@ void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& tele
   walking_path_m_ += step_m;
   if (st.k == st.k_max && last_k_ != st.k_max) ++m_.swings;
   last_k_ = st.k;
-  const auto [roll, pitch] = RollPitch(t.body.orientation);
-  roll_sq_ += roll * roll;
-  pitch_sq_ += pitch * pitch;
+  const std::array<double, 3> rpy = RollPitchYaw(t.body.orientation);
+  roll_sq_ += rpy[0] * rpy[0];
+  pitch_sq_ += rpy[1] * rpy[1];
   min_height_m_ = std::min(min_height_m_, t.body.position.z());
   max_height_m_ = std::max(max_height_m_, t.body.position.z());
 
