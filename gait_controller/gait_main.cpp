@@ -91,7 +91,8 @@ int main(int argc, char** argv) {
       *lcm, ch(channels::kTeleop), [&](const teleop_cmd_t& m) { shell.OnTeleop(m); },
       shell.RejectAs("teleop"));
   bus::Inbox<joint_state_t> states(
-      *lcm, ch(channels::kJointState), [&](const joint_state_t& m) { shell.OnJointState(m); },
+      *lcm, ch(channels::kJointState),
+      [&](const joint_state_t& m) { shell.OnJointState(m, bus::MonotonicMicros()); },
       shell.RejectAs("joint_state"));
   bus::Inbox<imu_t> imu(
       *lcm, ch(channels::kImu), [&](const imu_t& m) { controller->OnImu(m); },
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
   bus::Pacer pacer(lockstep ? 0 : std::llround(1e6 / hz));
   while (!bus::StopRequested()) {
     if (lockstep) {
-      bus::HandleFor(*lcm, 100);
+      bus::HandleFor(*lcm, shell.tick_pending() ? 1 : 100);
+      shell.Poll(bus::MonotonicMicros());
       continue;
     }
     pacer.WaitAndHandle(*lcm);

@@ -36,6 +36,9 @@ void GaitShell::OnTeleop(const teleop_cmd_t& m) {
     }
   }
   controller_.OnTeleop(m);
+  teleop_utime_ = std::max(teleop_utime_, m.utime);
+  teleop_answers_ = true;
+  if (pending_) TickPending(pending_->since_us, false);
 }
 
 std::function<void(bus::DecodeStatus)> GaitShell::RejectAs(const char* what) {
@@ -44,7 +47,7 @@ std::function<void(bus::DecodeStatus)> GaitShell::RejectAs(const char* what) {
   };
 }
 
-void GaitShell::OnJointState(const joint_state_t& m) {
+void GaitShell::OnJointState(const joint_state_t& m, int64_t now_us) {
   if (!lockstep_) {
     controller_.OnJointState(m);
     return;
@@ -56,8 +59,30 @@ void GaitShell::OnJointState(const joint_state_t& m) {
     controller_.CountReject("joint_state_out_of_sequence");
     return;
   }
+  if (offer == bus::SimClock::Offer::kAdvanced && pending_) TickPending(now_us, true);
   controller_.OnJointState(m);
-  if (offer == bus::SimClock::Offer::kAdvanced) Tick(m.utime, m.tick);
+  if (offer == bus::SimClock::Offer::kAdvanced) {
+    pending_ = PendingTick{m.utime, m.tick, now_us};
+    TickPending(now_us, false);
+  }
+}
+
+void GaitShell::Poll(int64_t now_us) {
+  if (pending_) TickPending(now_us, false);
+}
+
+void GaitShell::TickPending(int64_t now_us, bool force) {
+  // The teleop follows the sim clock when its utime is within a second of the state's.
+  const int64_t behind = pending_->utime - teleop_utime_;
+  const bool waiting =
+      teleop_answers_ && teleop_utime_ != INT64_MIN && behind > 0 && behind < 1000000;
+  if (waiting && !force) {
+    if (now_us - pending_->since_us < kTeleopWaitUs) return;
+    teleop_answers_ = false;  // it stopped answering: tick without it until it speaks
+  }
+  const PendingTick t = *pending_;
+  pending_.reset();
+  Tick(t.utime, t.state_tick);
 }
 
 void GaitShell::Tick(int64_t utime, int64_t state_tick) {

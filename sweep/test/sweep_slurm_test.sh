@@ -21,8 +21,8 @@ cleanup() {
   [ -s "$work/jobid" ] && scancel "$(cut -d';' -f1 "$work/jobid")" 2>/dev/null || true
   scontrol shutdown >/dev/null 2>&1 || true
   for daemon in slurmd slurmctld; do
-    if [ -s "$work/$daemon.pid" ]; then
-      pid=$(cat "$work/$daemon.pid")
+    # The daemon may remove its pid file between the test and the read (scontrol shutdown).
+    if pid=$(cat "$work/$daemon.pid" 2>/dev/null) && [ -n "$pid" ]; then
       for _ in $(seq 1 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
       kill -KILL "$pid" 2>/dev/null || true
     fi
