@@ -72,10 +72,10 @@ void GaitShell::Poll(int64_t now_us) {
 }
 
 void GaitShell::TickPending(int64_t now_us, bool force) {
-  // The teleop follows the sim clock when its utime is within a second of the state's.
+  // A teleop on the sim clock (its utime within 10 s of sim time) that fell behind.
   const int64_t behind = pending_->utime - teleop_utime_;
-  const bool waiting =
-      teleop_answers_ && teleop_utime_ != INT64_MIN && behind > 0 && behind < 1000000;
+  const bool waiting = teleop_answers_ && teleop_utime_ != INT64_MIN && behind > kTeleopMaxLagUs &&
+                       behind < 10000000;
   if (waiting && !force) {
     if (now_us - pending_->since_us < kTeleopWaitUs) return;
     teleop_answers_ = false;  // it stopped answering: tick without it until it speaks

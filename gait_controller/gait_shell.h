@@ -5,12 +5,12 @@
 // simulator state, and publishes the command (signed with a key), the status and the
 // settings. Owns no clock or socket: gait_main.cpp gives it the LCM handle and the times.
 //
-// In lockstep a tick waits, at most kTeleopWaitUs of wall time, for a teleop that follows
-// the simulator's clock (hexapod-teleop --sim-clock: its utime is sim time) to answer the
-// state: a run as fast as the CPU allows then does not lose its teleop to a scheduling
-// hiccup, which the deadman (counted in ticks) would take for a lost link. A teleop that
-// stops answering is waited for once, then not until it speaks again; a wall-clock teleop
-// (a gamepad) is never waited for.
+// In lockstep a tick waits, at most kTeleopWaitUs of wall time, when a teleop that follows
+// the simulator's clock (hexapod-teleop --sim-clock: its utime is sim time) has fallen more
+// than kTeleopMaxLagUs of sim time behind the state: a run as fast as the CPU allows then
+// does not outrun a teleop starved of CPU, which the deadman (counted in ticks) would take
+// for a lost link. A teleop that stops answering is waited for once, then not until it
+// speaks again; a wall-clock teleop (a gamepad) is never waited for.
 
 #include <cstdint>
 #include <functional>
@@ -33,12 +33,13 @@ class GaitShell {
   GaitShell(lcm::LCM& lcm, ControllerLcm& controller, gait_config_t config, bool lockstep,
             const bus::RobotChannels& channels, const bus::BusAuth& auth);
 
-  static constexpr int64_t kTeleopWaitUs = 50000;
+  static constexpr int64_t kTeleopWaitUs = 50000;     // wall time
+  static constexpr int64_t kTeleopMaxLagUs = 100000;  // sim time: 5 ticks at 50 Hz
 
   /// A teleop command: verified when signatures are required, then to the controller.
   void OnTeleop(const teleop_cmd_t& m);
   /// A joint state, received at `now_us` (monotonic); in lockstep the next simulator state
-  /// also ticks the controller, once the teleop has answered it.
+  /// also ticks the controller, once a lagging teleop has caught up.
   void OnJointState(const joint_state_t& m, int64_t now_us = 0);
   /// Lockstep: ticks a state whose teleop wait ran out by `now_us` (monotonic).
   void Poll(int64_t now_us);

@@ -1,5 +1,5 @@
-// Tests gait_controller/gait_shell.cpp: in lockstep a tick waits (bounded) for a teleop that
-// follows the simulator's clock, and never for one on the wall clock.
+// Tests gait_controller/gait_shell.cpp: in lockstep a tick waits (bounded) for a teleop on the
+// simulator's clock that fell behind, and never for one on the wall clock.
 
 #include "gait_controller/gait_shell.h"
 
@@ -49,32 +49,37 @@ class GaitShellTest : public ::testing::Test {
       lcm_, controller_, gait_config_t{}, /*lockstep=*/true, bus::RobotChannels(), bus::BusAuth{}};
 };
 
-TEST_F(GaitShellTest, LockstepTickWaitsForTheSimClockTeleopToAnswerTheState) {
+// Ticks states 0..5 with the teleop answering only state 0: within the allowed lag (0.1 s).
+void StartLagging(GaitShell& shell, int64_t now) {
+  shell.OnJointState(SimState(0), now);
+  shell.OnTeleop(Teleop(1, SimState(0).utime));
+  for (int k = 1; k <= 5; ++k) shell.OnJointState(SimState(k), now);
+}
+
+TEST_F(GaitShellTest, LockstepTickWaitsForASimClockTeleopThatFellBehind) {
   const int64_t now = 1000000;  // monotonic µs
-  shell_.OnJointState(SimState(0), now);
-  EXPECT_EQ(shell_.ticks(), 1) << "no teleop seen yet: tick 0 at once";
-  shell_.OnTeleop(Teleop(1, SimState(0).utime));  // answers state 0, on the sim clock
-  shell_.OnJointState(SimState(1), now);
-  EXPECT_TRUE(shell_.tick_pending()) << "the teleop has not answered state 1";
-  EXPECT_EQ(shell_.ticks(), 1);
+  StartLagging(shell_, now);
+  EXPECT_EQ(shell_.ticks(), 6) << "a teleop 0.1 s behind is not waited for";
+  shell_.OnJointState(SimState(6), now);
+  EXPECT_TRUE(shell_.tick_pending()) << "0.12 s behind";
+  EXPECT_EQ(shell_.ticks(), 6);
   shell_.Poll(now + GaitShell::kTeleopWaitUs - 1);
-  EXPECT_EQ(shell_.ticks(), 1) << "still within the wait";
-  shell_.OnTeleop(Teleop(2, SimState(1).utime));
-  EXPECT_EQ(shell_.ticks(), 2) << "the answer ticks it";
+  EXPECT_EQ(shell_.ticks(), 6) << "still within the wait";
+  shell_.OnTeleop(Teleop(2, SimState(5).utime));
+  EXPECT_EQ(shell_.ticks(), 7) << "caught up: ticks";
   EXPECT_FALSE(shell_.tick_pending());
 }
 
 TEST_F(GaitShellTest, ASilentTeleopIsWaitedForOnceThenNotUntilItSpeaks) {
   const int64_t now = 1000000;
-  shell_.OnJointState(SimState(0), now);
-  shell_.OnTeleop(Teleop(1, SimState(0).utime));
-  shell_.OnJointState(SimState(1), now);
+  StartLagging(shell_, now);
+  shell_.OnJointState(SimState(6), now);
   shell_.Poll(now + GaitShell::kTeleopWaitUs);
-  EXPECT_EQ(shell_.ticks(), 2) << "the wait ran out";
-  shell_.OnJointState(SimState(2), now + 60000);
-  EXPECT_EQ(shell_.ticks(), 3) << "a teleop that stopped answering is not waited for again";
-  shell_.OnTeleop(Teleop(2, SimState(2).utime));
-  shell_.OnJointState(SimState(3), now + 80000);
+  EXPECT_EQ(shell_.ticks(), 7) << "the wait ran out";
+  shell_.OnJointState(SimState(7), now + 60000);
+  EXPECT_EQ(shell_.ticks(), 8) << "a teleop that stopped answering is not waited for again";
+  shell_.OnTeleop(Teleop(2, SimState(1).utime));  // speaks again, still behind
+  shell_.OnJointState(SimState(8), now + 80000);
   EXPECT_TRUE(shell_.tick_pending()) << "it spoke again: waited for";
 }
 
@@ -82,18 +87,17 @@ TEST_F(GaitShellTest, AWallClockTeleopIsNeverWaitedFor) {
   const int64_t now = 1000000;
   shell_.OnJointState(SimState(0), now);
   shell_.OnTeleop(Teleop(1, 1797603793402990));  // µs since 1970: a gamepad's teleop
-  shell_.OnJointState(SimState(1), now);
-  EXPECT_EQ(shell_.ticks(), 2);
+  for (int k = 1; k <= 10; ++k) shell_.OnJointState(SimState(k), now);
+  EXPECT_EQ(shell_.ticks(), 11);
 }
 
 TEST_F(GaitShellTest, ANewStateTicksTheOneStillWaiting) {
   const int64_t now = 1000000;
-  shell_.OnJointState(SimState(0), now);
-  shell_.OnTeleop(Teleop(1, SimState(0).utime));
-  shell_.OnJointState(SimState(1), now);
+  StartLagging(shell_, now);
+  shell_.OnJointState(SimState(6), now);
   ASSERT_TRUE(shell_.tick_pending());
-  shell_.OnJointState(SimState(2), now + 1000);  // the simulator went on (its own timeout)
-  EXPECT_EQ(shell_.ticks(), 2) << "state 1 ticked before state 2 waits";
+  shell_.OnJointState(SimState(7), now + 1000);  // the simulator went on (its own timeout)
+  EXPECT_EQ(shell_.ticks(), 7) << "state 6 ticked before state 7 waits";
   EXPECT_TRUE(shell_.tick_pending());
 }
 
