@@ -15,7 +15,10 @@ double MaxJointDifference(const LegJointArray& a, const LegJointArray& b) {
 }  // namespace
 
 Controller::Controller(const RobotDescription& robot, const ControllerConfig& config)
-    : robot_(robot), config_(config), core_((config.Validate(), robot), config.core) {
+    : robot_(robot),
+      config_(config),
+      core_((config.Validate(), robot), config.core),
+      legs_(config.legs) {
   robot_.gait.control_rate_hz = config_.core.control_rate_hz;
   max_step_rad_ = robot_.MaxJointStepRad();
   last_cmd_ = core_.joints();
@@ -88,6 +91,7 @@ void Controller::OnTeleop(const TeleopInput& m) {
   new_teleop_ = true;
   if (MotionOf(m).IsNeutral()) armed_ = true;
   if (m.mode_request == static_cast<int8_t>(ModeRequest::kReset) && estop_) reset_requested_ = true;
+  if (m.mode_request == static_cast<int8_t>(ModeRequest::kReset)) legs_reset_requested_ = true;
   if (m.mode_request == static_cast<int8_t>(ModeRequest::kRelease)) {
     ReleaseLock();
     released_ = true;
@@ -105,8 +109,18 @@ void Controller::OnJointState(const JointMeasurement& m) {
     return;
   }
   source.seq.Record(m.seq);
+  source.position = m.position;
+  source.valid = m.valid;
+  source.observed_tick = last_tick_ + 1;
+  source.observed_seq = m.seq;
   if (!std::all_of(m.valid.begin(), m.valid.end(), [](bool v) { return v; })) {
     ++rejects_["joint_state_incomplete"];
+    // Touch-down confirmation goes on when only failed legs are missing.
+    for (int j = 0; j < kNumJoints; ++j)
+      if (!m.valid[j] && !legs_.failed()[j / kJointsPerLeg]) return;
+    for (int j = 0; j < kNumJoints; ++j)
+      if (m.valid[j]) source.q[j / kJointsPerLeg][j % kJointsPerLeg] = m.position[j];
+    source.seen_tick = last_tick_ + 1;
     return;
   }
   for (int i = 0; i < kNumLegs; ++i)
@@ -238,6 +252,7 @@ void Controller::StepCore(int64_t tick) {
     core_.SetGait(p);
   }
   const bool move = !deadman_ && armed_;
+  WatchLegs(tick);
   // Touch-down confirmation uses a measured pose only while it is fresh: the state of this
   // tick (lockstep) or of the last two periods (wall clock); the real robot's when it has
   // one, so that a twin simulator beside it does not decide when the robot steps.
@@ -254,6 +269,27 @@ void Controller::StepCore(int64_t tick) {
   } else {
     reason_ = core_.activity();
   }
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!legs_.failed()[i]) continue;
+    const std::string what = "leg " + std::to_string(i + 1) + " failed (" + legs_.reason(i) + ")" +
+                             (core_.num_failed() > 1 ? ": standing still" : ": on five legs");
+    reason_ = reason_.empty() ? what : reason_ + "; " + what;
+  }
+}
+
+void Controller::WatchLegs(int64_t tick) {
+  // MODE_RESET: the servos are back; the gait asked for returns at the next swing.
+  if (legs_reset_requested_) legs_.Clear();
+  legs_reset_requested_ = false;
+  // Legs are watched while standing, where the commands are the servos' to follow; the
+  // measurement is the real robot's when it has one, as for touch-downs.
+  SourceState& source = hw_.observed_tick >= 0 && tick - hw_.observed_tick <= 2 ? hw_ : sim_;
+  const bool fresh = source.observed_tick >= 0 && tick - source.observed_tick <= 2;
+  if (core_.mode() == Mode::kStanding && fresh && source.observed_seq != source.monitored_seq) {
+    legs_.Observe(last_cmd_, source.position, source.valid);
+    source.monitored_seq = source.observed_seq;
+  }
+  core_.SetFailedLegs(legs_.failed());
 }
 
 void Controller::GuardOutput(JointTargets* out) {
@@ -298,7 +334,7 @@ ControllerStatus Controller::Status() const {
         break;
     }
   }
-  s.gait_name = core_.gait().name;
+  s.gait_name = core_.table().name;
   s.phase = core_.phase();
   s.num_phases = core_.table().num_phases();
   s.k = core_.k();
@@ -318,6 +354,11 @@ ControllerStatus Controller::Status() const {
   s.awaiting_touchdown = !estop_ && core_.awaiting_touchdown();  // the core does not step in e-stop
   s.touchdown_wait_count = core_.touchdown_wait_count();
   s.touchdown_timeout_count = core_.touchdown_timeout_count();
+  s.stability_margin_m = core_.stability_margin();
+  for (int i = 0; i < kNumLegs; ++i) {
+    s.leg_failed[i] = legs_.failed()[i];
+    s.leg_failure[i] = legs_.reason(i);
+  }
   s.deadman = deadman_;
   s.estop = estop_;
   s.active_sender = holder_;

@@ -31,6 +31,7 @@
 #include "gait_controller/controller_io.h"
 #include "gait_controller/gait_core.h"
 #include "gait_controller/input_guard.h"
+#include "gait_controller/leg_monitor.h"
 #include "robot_model/description.h"
 
 namespace hexapod::gait {
@@ -66,6 +67,7 @@ class Controller {
   const GaitCore& core() const { return core_; }
   const ControllerConfig& config() const { return config_; }
   const std::map<std::string, int64_t>& rejects() const { return rejects_; }
+  const LegMonitor& legs() const { return legs_; }
   int64_t reject_total() const;
 
  private:
@@ -76,6 +78,7 @@ class Controller {
   void ResumeAfterReset(int64_t tick);
   void StepCore(int64_t tick);
   void GuardOutput(JointTargets* out);
+  void WatchLegs(int64_t tick);
 
   RobotDescription robot_;
   ControllerConfig config_;
@@ -113,11 +116,19 @@ class Controller {
     int64_t seen_tick = -1;  // controller tick at which it arrived (-1: never)
     SequenceTracker seq;
     bool FreshAt(int64_t tick) const { return seen_tick >= 0 && tick - seen_tick <= 2; }
+    // The latest state, complete or not, for lost-leg detection.
+    std::array<double, kNumJoints> position{};
+    std::array<bool, kNumJoints> valid{};
+    int64_t observed_tick = -1;  // controller tick at which it arrived (-1: never)
+    int64_t observed_seq = -1;   // its seq; the monitor sees each state once
+    int64_t monitored_seq = -1;
   };
   SourceState hw_, sim_;
   SequenceTracker imu_seq_;
 
   LegJointArray last_cmd_{};
+  LegMonitor legs_;
+  bool legs_reset_requested_ = false;
   std::map<std::string, int64_t> rejects_;
   int64_t other_controller_id_ = 0;
   int64_t other_controller_commands_ = 0;

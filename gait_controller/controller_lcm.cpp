@@ -99,6 +99,11 @@ gait_status_t ToLcm(const ControllerStatus& s) {
   m.saturation_count = s.saturation_count;
   m.touchdown_wait_count = s.touchdown_wait_count;
   m.touchdown_timeout_count = s.touchdown_timeout_count;
+  m.stability_margin_m = s.stability_margin_m;
+  for (int i = 0; i < kNumLegs; ++i) {
+    m.leg_failed[i] = s.leg_failed[i];
+    m.leg_failure[i] = s.leg_failure[i];
+  }
   m.deadman = s.deadman;
   m.estop = s.estop;
   m.active_sender = s.active_sender;

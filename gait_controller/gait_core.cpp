@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "gait_controller/static_stability.h"
+
 namespace hexapod::gait {
 namespace {
 
@@ -78,7 +80,11 @@ void GaitCore::Reset(const LegJointArray& q, Mode mode) {
   s_.action_tick = 0;
   s_.mode = (mode == Mode::kStanding) ? Mode::kStanding : Mode::kResting;
   s_.activity = s_.mode == Mode::kStanding ? "" : "resting";
+  s_.failed.fill(false);
+  s_.returning.fill(false);
+  s_.support_shift.setZero();
   RefreshTargets();
+  UpdateStabilityMargin();
 }
 
 int GaitCore::num_lifted() const {
@@ -138,13 +144,24 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
       next[3 + a] = std::clamp(s_.offset[3 + a] + w * model_.dt, -lr, lr);
     }
   }
-  if (next == s_.offset) return;
+  // The support shift (failed_legs.cpp) moves the body on top of the offset, towards its goal.
+  const Eigen::Vector2d shift_goal = to_neutral ? Eigen::Vector2d::Zero() : SupportShiftGoal();
+  Eigen::Vector2d shift = s_.support_shift;
+  const Eigen::Vector2d to_goal = shift_goal - shift;
+  const double max_shift = model_.config.support_shift_speed_m_s * model_.dt;
+  shift = to_goal.norm() <= max_shift ? shift_goal
+                                      : Eigen::Vector2d(shift + to_goal.normalized() * max_shift);
+  if (next == s_.offset && shift == s_.support_shift) return;
+  BodyOffset from = s_.offset, to = next;
+  from.head<2>() += s_.support_shift;
+  to.head<2>() += shift;
   // The body moves by T_b (old body frame -> new); planted feet by its inverse.
-  const Eigen::Isometry3d tb = BodyOffsetPose(s_.offset).inverse() * BodyOffsetPose(next);
+  const Eigen::Isometry3d tb = BodyOffsetPose(from).inverse() * BodyOffsetPose(to);
   const Eigen::Isometry3d tb_inv = tb.inverse();
   Eigen::Vector3d d, delta;
   if (model_.config.ik_mode == IkMode::kOpenLoop) TwistOf(tb, &d, &delta);
   for (int i = 0; i < kNumLegs; ++i) {
+    if (s_.failed[i] || s_.returning[i]) continue;  // held in the centre frame
     const Eigen::Vector3d moved = tb_inv * s_.anchor[i];
     if (model_.config.ik_mode == IkMode::kOpenLoop) {
       // The paper's Eq. 3: the first-order c_Delta motion at the foot, FK(theta), reversed;
@@ -154,6 +171,7 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
     s_.anchor[i] = moved;
   }
   s_.offset = next;
+  s_.support_shift = shift;
 }
 
 void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {
@@ -172,11 +190,11 @@ void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {
       for (int j = k; j <= km; ++j) rest += SwingFraction(j, km);
       const PlanarStep remaining(v.x() * rest, v.y() * rest, psi * rest);
       const PlanarStep half(0.5 * v.x(), 0.5 * v.y(), 0.5 * psi);
-      const Eigen::Isometry3d neutral_to_c = BodyOffsetPose(s_.offset).inverse();
+      const Eigen::Isometry3d neutral_to_c = ToNeutral().inverse();
       const double budget = model_.config.recentre_step_fraction * s_.gait.stride_m * fl;
       for (int i = 0; i < kNumLegs; ++i) {
         if (!s_.swing.legs[i]) {
-          s_.anchor[i] = push.Apply(s_.anchor[i]);
+          if (!s_.failed[i]) s_.anchor[i] = push.Apply(s_.anchor[i]);
           continue;
         }
         Eigen::Vector3d next = lift.Apply(s_.anchor[i]);
@@ -216,11 +234,20 @@ void GaitCore::WalkStep(const MotionCommand& c, bool allow_start) {
                                 model_.config.max_yaw_rate_rad_s);
   if (!s_.swing.active) {
     const bool moving = v.norm() > 1e-9 || std::abs(yaw) > 1e-9;
-    if (!allow_start || !moving) return;
+    const bool returning = std::count(s_.returning.begin(), s_.returning.end(), true) > 0;
+    if (!allow_start || !moving || num_failed() > 1 || returning) return;
+    const GaitTable& table = TableInForce();
+    if (s_.table != &table) {  // a leg failed or came back: the new gait from its first phase
+      s_.table = &table;
+      s_.phase = 0;
+    }
+    // The five-leg gait's later phases need the body shifted first (gait_table.h).
+    if (num_failed() == 1 && s_.phase != 0 && !SupportShiftDone()) return;
     s_.swing = Swing{};
     s_.swing.active = true;
     s_.swing.kind = SwingKind::kWalk;
     s_.swing.legs = s_.table->phases[s_.phase];
+    for (int i = 0; i < kNumLegs; ++i) s_.swing.legs[i] = s_.swing.legs[i] && !s_.failed[i];
     s_.swing.k = -1;
     s_.swing.k_max = s_.gait.k_max;
     s_.swing.lift_mag = s_.lift_mag;
@@ -276,12 +303,15 @@ void GaitCore::Step(const MotionCommand& command) {
       if (!s_.awaiting_touchdown) WalkStep(command, /*allow_start=*/true);
       break;
   }
+  if (s_.mode == Mode::kStanding) HoldFailedLegs();
   RefreshTargets();
-  if (s_.joint_ramp) return;
-  // s_.increment so far holds the open-loop body correction (first-order minus exact); add the
-  // exact change of the targets.
-  for (int i = 0; i < kNumLegs; ++i) s_.increment[i] += s_.target[i] - before[i];
-  TrackTargets();
+  if (!s_.joint_ramp) {
+    // s_.increment so far holds the open-loop body correction (first-order minus exact); add
+    // the exact change of the targets.
+    for (int i = 0; i < kNumLegs; ++i) s_.increment[i] += s_.target[i] - before[i];
+    TrackTargets();
+  }
+  UpdateStabilityMargin();
 }
 
 void GaitCore::TrackTargets() {

@@ -104,6 +104,12 @@ struct GaitState {
 
   std::array<int, kNumLegs> saturated{};
   int64_t saturation_count = 0, damped_count = 0;
+
+  // Failed legs: lifted clear and held in the centre frame; the gait walks without them.
+  std::array<bool, kNumLegs> failed{};
+  std::array<bool, kNumLegs> returning{};  // no longer failed, on its way down to home
+  Eigen::Vector2d support_shift = Eigen::Vector2d::Zero();  // m, body towards the stance
+  double stability_margin_m = 0;                            // of the commanded stance
 };
 
 class GaitCore {
@@ -129,6 +135,14 @@ class GaitCore {
   /// The measured joint angles for the next Step (touch-down confirmation), or nullptr when
   /// there is no fresh measurement. The pointer is not kept.
   void SetMeasured(const LegJointArray* q);
+
+  /// Marks legs failed (or, all false, none). A failed leg stops swinging and pushing at
+  /// once, rises `failed_leg_lift_m` above its home foot position and is held there; the next
+  /// swing starts the five-leg gait without it (FiveLegGait), the body shifts towards the
+  /// centroid of the remaining feet, and the gait asked for returns when no leg is failed.
+  /// With two or more legs failed it stands still. Standing up and sitting down are refused
+  /// while a leg is failed.
+  void SetFailedLegs(const std::array<bool, kNumLegs>& failed);
 
   /// One control tick.
   void Step(const MotionCommand& command);
@@ -160,6 +174,13 @@ class GaitCore {
   int64_t saturation_count() const { return s_.saturation_count; }
   int64_t damped_count() const { return s_.damped_count; }
   const std::string& activity() const { return s_.activity; }  // what the sequence is doing
+  const std::array<bool, kNumLegs>& failed_legs() const { return s_.failed; }
+  int num_failed() const;
+  /// The body's shift towards the remaining feet, neutral frame x, y, metres.
+  const Eigen::Vector2d& support_shift() const { return s_.support_shift; }
+  /// Static stability margin of the commanded stance after the last Step, metres
+  /// (static_stability.h): feet on the ground = legs neither lifted nor failed.
+  double stability_margin() const { return s_.stability_margin_m; }
   const RobotKinematics& kinematics() const { return model_.kin; }
   const GaitCoreConfig& config() const { return model_.config; }
   /// The foot positions of the home (standing) and rest stances, body neutral.
@@ -178,6 +199,13 @@ class GaitCore {
   void StartSequence(Mode mode, std::vector<internal::Action> actions);
   void RefreshTargets();
   bool AwaitTouchdown();  // at the end of a swing: wait one more tick for its feet? (touchdown.cpp)
+  // Failed legs (failed_legs.cpp).
+  const GaitTable& TableInForce() const;
+  Eigen::Vector2d SupportShiftGoal() const;
+  bool SupportShiftDone() const;
+  void HoldFailedLegs();
+  void UpdateStabilityMargin();
+  Eigen::Isometry3d ToNeutral() const;  // centre frame -> neutral frame, support shift included
 
   GaitModel model_;
   GaitState s_;

@@ -55,6 +55,10 @@ void GaitCoreConfig::Validate() const {
   positive(touchdown_tolerance_m, "touch-down tolerance (m)");
   if (!(recentre_step_fraction >= 0 && recentre_step_fraction <= 10))
     fail("recentre step fraction must be in 0..10, got " + std::to_string(recentre_step_fraction));
+  for (double v :
+       {failed_leg_lift_m, failed_leg_speed_m_s, support_shift_speed_m_s, support_shift_factor})
+    if (!(std::isfinite(v) && v >= 0 && v <= 10))
+      fail("failed-leg lift, speeds and shift factor must be in 0..10");
 }
 
 }  // namespace hexapod::gait

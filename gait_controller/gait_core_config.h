@@ -78,6 +78,17 @@ struct GaitCoreConfig {
   /// vertically as before.
   bool recentre = true;
   double recentre_step_fraction = 2.0;
+  /// A failed leg (GaitCore::SetFailedLegs) is lifted this far above its home foot position
+  /// and held there, moving at most `failed_leg_speed_m_s`; the body shifts towards the
+  /// remaining feet at most `support_shift_speed_m_s` (failed_legs.cpp).
+  double failed_leg_lift_m = 0.05;
+  double failed_leg_speed_m_s = 0.15;
+  double support_shift_speed_m_s = 0.1;
+  /// The shift goes this far times the way to the centroid of the remaining feet: beyond it,
+  /// the phases that lift a leg beside the failed one gain margin faster than the others
+  /// lose it (five_legs_test: 0.9 cm at 1, 1.6 cm at 1.25, 2.3 cm at 1.5 with the joints
+  /// at their limits five times as often).
+  double support_shift_factor = 1.25;
 
   /// Defaults from the description: rate, gait, stand duration, servo step.
   static GaitCoreConfig FromDescription(const RobotDescription& robot);

@@ -37,7 +37,7 @@ void GaitCore::StartSequence(Mode mode, std::vector<Action> actions) {
 }
 
 void GaitCore::RequestStand() {
-  if (s_.mode != Mode::kResting) return;
+  if (s_.mode != Mode::kResting || num_failed() > 0) return;
   const double z_home = model_.home_feet[0].z();
   StartSequence(Mode::kStandingUp, {{ActionKind::kJointRamp},
                                     {ActionKind::kBodyHeight, {}, true, z_home},
@@ -47,7 +47,7 @@ void GaitCore::RequestStand() {
 }
 
 void GaitCore::RequestSit() {
-  if (s_.mode != Mode::kStanding) return;
+  if (s_.mode != Mode::kStanding || num_failed() > 0) return;
   const double z_rest = model_.rest_feet[0].z();
   StartSequence(Mode::kSittingDown, {{ActionKind::kFinishSwing},
                                      {ActionKind::kBodyNeutral},

@@ -19,14 +19,24 @@ GaitTable MakeTable(std::string name,
 
 }  // namespace
 
+bool GaitTable::Absent(int leg) const {
+  for (const auto& p : phases)
+    if (p[leg]) return false;
+  return true;
+}
+
 bool GaitTable::IsValid() const {
   if (phases.size() < 2) return false;
+  int absent = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     int n = 0;
     for (const auto& p : phases) n += p[leg] ? 1 : 0;
-    if (n != 1) return false;
+    if (n > 1) return false;
+    absent += n == 0 ? 1 : 0;
   }
-  return true;
+  for (const auto& p : phases)
+    if (std::none_of(p.begin(), p.end(), [](bool b) { return b; })) return false;
+  return absent <= 1;
 }
 
 const GaitTable& PairGait() {
@@ -40,6 +50,19 @@ const GaitTable& TripodGait() {
 const GaitTable& WaveGait() {
   static const GaitTable t = MakeTable("wave", {{1}, {2}, {3}, {4}, {5}, {6}});
   return t;
+}
+
+const GaitTable& FiveLegGait(int failed_leg) {
+  static const std::array<GaitTable, kNumLegs> tables = [] {
+    std::array<GaitTable, kNumLegs> t;
+    for (int m = 0; m < kNumLegs; ++m) {
+      auto leg = [m](int offset) { return (m + offset) % kNumLegs + 1; };  // 1-based
+      t[m] = MakeTable("five-" + std::to_string(m + 1),
+                       {{leg(2), leg(4)}, {leg(5)}, {leg(3)}, {leg(1)}});
+    }
+    return t;
+  }();
+  return tables[failed_leg];
 }
 
 const GaitTable* GaitByName(std::string_view name) {

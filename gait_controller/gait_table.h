@@ -38,8 +38,10 @@ struct GaitTable {
   std::vector<std::array<bool, kNumLegs>> phases;  // phases[p][leg] = leg swings in phase p
 
   int num_phases() const { return static_cast<int>(phases.size()); }
-  /// True when every leg swings in exactly one phase and there are at least two phases
-  /// (so that some legs always push).
+  /// A leg that swings in no phase: it neither swings nor pushes (a failed leg, held clear).
+  bool Absent(int leg) const;
+  /// True when every leg swings in at most one phase, at most one leg is absent, every phase
+  /// lifts a leg and there are at least two phases (so that some legs always push).
   bool IsValid() const;
 };
 
@@ -48,8 +50,20 @@ struct GaitTable {
 const GaitTable& PairGait();
 const GaitTable& TripodGait();
 const GaitTable& WaveGait();
-/// The built-in gait of that name, or nullptr.
+/// The built-in gait of that name, or nullptr. (The five-leg gaits are not requested by
+/// name: the controller chooses them when a leg fails.)
 const GaitTable* GaitByName(std::string_view name);
+
+/// The five-leg gait without leg `failed_leg` (0-based), named "five-N" (N = failed_leg + 1):
+/// four phases, lifting first the two legs two places either side of the failed one (the
+/// stance left is the triangle of the other three, which holds the centre of mass with the
+/// largest margin), then one at a time: with m the failed leg, {m+2, m+4}, {m+5}, {m+3},
+/// {m+1} (mod 6). Of the 24 orders of these phases this one keeps the largest commanded
+/// margin walking forward at the paper's stride with any leg failed (five_legs_test). With n = 4
+/// phases the body advances V / 3 per swing, two thirds of the pair gait's V / 2. The phases that
+/// lift a leg beside the failed one leave a stance whose edge passes through the body centre: they
+/// need the body shifted towards the remaining feet (GaitCore does that).
+const GaitTable& FiveLegGait(int failed_leg);
 
 /// Eq. 4: the change in foot height at sub-step k (0..k_max), metres.
 double FootLiftDelta(int k, int k_max, double lift_mag);

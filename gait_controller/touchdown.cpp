@@ -40,7 +40,7 @@ std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
 bool GaitCore::AwaitTouchdown() {
   if (model_.config.touchdown_timeout_ticks == 0 || !s_.have_measured) return false;
   std::array<bool, kNumLegs> stance;
-  for (int i = 0; i < kNumLegs; ++i) stance[i] = !s_.swing.legs[i];
+  for (int i = 0; i < kNumLegs; ++i) stance[i] = !s_.swing.legs[i] && !s_.failed[i];
   const std::array<double, kNumLegs> clearance = MeasuredClearance(model_.kin, s_.measured, stance);
   bool landed = true;
   for (int i = 0; i < kNumLegs; ++i) {

@@ -46,6 +46,9 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("saturation_count", m.saturation_count);
   v.Field("touchdown_wait_count", m.touchdown_wait_count);
   v.Field("touchdown_timeout_count", m.touchdown_timeout_count);
+  v.Field("stability_margin_m", m.stability_margin_m);
+  v.Bool("leg_failed", m.leg_failed);
+  v.Field("leg_failure", m.leg_failure);
   v.Bool("deadman", m.deadman);
   v.Bool("estop", m.estop);
   v.Field("active_sender", m.active_sender);
