@@ -41,7 +41,9 @@ void LegMonitor::Observe(const LegJointArray& commanded,
         error = std::max(error, std::abs(position[JointIndex(i, j)] - commanded[i][j]));
       // NaN (never valid from a guarded source) counts as off track.
       off_track_[i] = !(error <= config_.tracking_error_rad) ? off_track_[i] + 1 : 0;
-      if (off_track_[i] >= config_.tracking_states && !failed_[i]) {
+      // Once a leg has failed its neighbours carry more and may lag at their torque limit
+      // (measured: leg 2 at 0.63 rad with leg 1 gone); a second leg fails only by silence.
+      if (off_track_[i] >= config_.tracking_states && !any_failed()) {
         char why[160];
         std::snprintf(why, sizeof why,
                       "cannot track: a joint %.2f rad from its command for %d states", error,

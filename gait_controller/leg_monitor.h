@@ -14,12 +14,15 @@ namespace hexapod::gait {
 
 struct LegMonitorConfig {
   /// A leg cannot track when one of its joints is more than `tracking_error_rad` from its
-  /// command for `tracking_states` measurements in a row. Walking at the paper's stride the
-  /// servos lag by at most 0.10 rad (the touch-down sub-step: the one-tick limit of 0.119 rad
-  /// against a 50 ms servo lag), so 0.3 rad over 10 states (0.2 s at 50 Hz) is no servo
-  /// doing its job.
-  double tracking_error_rad = 0.3;
-  int tracking_states = 10;
+  /// command for `tracking_states` measurements in a row. Walking at the paper's stride in the
+  /// simulator the servos lag by at most 0.144 rad, for a tick or two at a touch-down (the
+  /// one-tick limit of 0.119 rad against a 50 ms servo lag); a limp leg in the stance stays
+  /// 0.2-0.3 rad off for a second before it folds (five_legs_walking_test). So 0.2 rad held
+  /// for 5 states (0.1 s at 50 Hz).
+  /// Only while no leg has failed: then the others carry more and may lag at their torque
+  /// limit.
+  double tracking_error_rad = 0.2;
+  int tracking_states = 5;
   /// A leg is lost when some of its joints are invalid (not read: a servo not answering, the
   /// driver's NaN) in `unanswered_states` measurements in a row while every other leg's are
   /// valid. (A state with several legs invalid is the bus, not a leg: it counts for none.)

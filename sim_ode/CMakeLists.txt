@@ -28,6 +28,9 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME sim_lcm_test SOURCES test/sim_lcm_test.cpp LIBS hexapod_sim_lcm)
   # Walking: the simulator core driven in-process, in lockstep, by the gait controller core.
   hexapod_add_test(NAME walking_test SOURCES test/walking_test.cpp LIBS hexapod_sim_lcm hexapod_controller_lcm hexapod_command_script TIMEOUT 600)
+  # A leg fails while walking: the controller walks on five (one run per leg, about 1 s each).
+  hexapod_add_test(NAME five_legs_walking_test SOURCES test/five_legs_walking_test.cpp
+    LIBS hexapod_sim_lcm hexapod_controller_lcm TIMEOUT 300)
   # The process itself over real udpm, inside a private network namespace.
   hexapod_add_test(NAME sim_lockstep_test SOURCES test/sim_lockstep_test.cpp
     LIBS hexapod_bus hexapod_robot nlohmann_json::nlohmann_json hexapod_test_support NETNS TIMEOUT 300)

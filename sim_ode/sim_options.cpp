@@ -1,6 +1,22 @@
 #include "sim_ode/sim_options.h"
 
+#include <cmath>
+#include <cstdlib>
+
 namespace hexapod::sim {
+
+LegFailure ParseFailLeg(const std::string& text) {
+  const auto at = text.find('@');
+  LegFailure f;
+  char* end = nullptr;
+  if (at == 1 && text[0] >= '1' && text[0] <= '6') {
+    f.leg = text[0] - '0';
+    f.at_s = std::strtod(text.c_str() + 2, &end);
+  }
+  if (f.leg == 0 || end == text.c_str() + 2 || *end != '\0' || !std::isfinite(f.at_s) || f.at_s < 0)
+    throw ConfigError("--fail-leg: '" + text + "' is not LEG@SECONDS with LEG 1..6, SECONDS >= 0");
+  return f;
+}
 
 void AddSimFlags(CLI::App& app, Options* opt) {
   app.add_option("--config", opt->config, "Robot description (TOML)")->capture_default_str();
@@ -45,6 +61,17 @@ void AddSimFlags(CLI::App& app, Options* opt) {
       ->check(CLI::IsMember({"home", "rest"}))
       ->capture_default_str();
   app.add_flag("--quiet", opt->quiet, "Print neither the start line nor the summary");
+  app.add_option("--fail-leg", opt->fail_leg,
+                 "LEG@SECONDS: at that sim time the three servos of leg LEG (1..6) lose torque, "
+                 "like dead servos")
+      ->check([](const std::string& v) {
+        try {
+          ParseFailLeg(v);
+          return std::string();
+        } catch (const ConfigError& e) {
+          return std::string(e.what());
+        }
+      });
 }
 
 }  // namespace hexapod::sim

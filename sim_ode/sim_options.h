@@ -27,7 +27,16 @@ struct Options {
   std::string stepper;
   std::string start = "home";
   bool quiet = false;
+  std::string fail_leg;  // "LEG@SECONDS": that leg's servos lose torque then (ParseFailLeg)
 };
+
+/// A leg failure to simulate: leg (1..6) and sim time.
+struct LegFailure {
+  int leg = 0;
+  double at_s = 0;
+};
+/// Parses "LEG@SECONDS" (leg 1..6, seconds >= 0); throws ConfigError naming the value.
+LegFailure ParseFailLeg(const std::string& text);
 
 /// Adds every flag of hexapod-sim to `app`, each setting a field of `opt`.
 void AddSimFlags(CLI::App& app, Options* opt);

@@ -83,11 +83,13 @@ CommandResult Simulator::ApplyCommand(const JointCommand& cmd) {
   return clamped > 0 ? CommandResult::kAppliedClamped : CommandResult::kApplied;
 }
 
+void Simulator::FailLeg(int leg) { leg_failed_.at(leg) = true; }
+
 void Simulator::PhysicsStep() {
   OdeModel& m = *model_;
   for (int i = 0; i < kNumJoints; ++i) {
     const ServoParams& s = servo_[i % 3];
-    if (torque_enable_) {
+    if (torque_enable_ && !leg_failed_[i / kJointsPerLeg]) {
       m.SetMotor(i, ServoVelocity(goal_[i], m.JointAngle(i), s, physics_step_s()),
                  s.stall_torque_nm);
     } else {

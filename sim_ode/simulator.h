@@ -118,6 +118,11 @@ class Simulator {
   /// Simulates the current tick (N physics steps) and moves to the next.
   void StepPeriod();
 
+  /// From now on the three servos of `leg` (0-based) have lost torque, like dead servos:
+  /// only the torque-off holding friction is left, whatever is commanded.
+  void FailLeg(int leg);
+  bool leg_failed(int leg) const { return leg_failed_[leg]; }
+
   /// The state at the start of the current tick (computed once per tick).
   const Observation& observation() const { return observation_; }
   int64_t tick() const { return tick_; }
@@ -148,6 +153,7 @@ class Simulator {
   PerJoint start_q_{};
   PerJoint goal_{};
   bool torque_enable_ = true;
+  std::array<bool, kNumLegs> leg_failed_{};
   int64_t tick_ = 0;
   int64_t cmd_tick_ = -1;
   std::unique_ptr<OdeModel> model_;

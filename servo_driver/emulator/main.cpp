@@ -49,8 +49,9 @@ int Main(int argc, char** argv) {
       "Answers Ping, Read, Write, Sync Read, Sync Write, Bulk Read and Reboot from each servo's\n"
       "control table, moves each servo towards its goal (first order, speed-limited), trips\n"
       "the Bus Watchdog, and injects faults (flags below, or commands on --control: silent ID,\n"
-      "answer ID, bad-crc ID [N], short ID [N], hw-error ID BITS, garbage HEX..., unplug,\n"
-      "replug, dump PATH). Prints 'slave PATH' on stdout once the pty is open."};
+      "answer ID, mute LEG, unmute LEG, bad-crc ID [N], short ID [N], hw-error ID BITS,\n"
+      "garbage HEX..., unplug, replug, dump PATH). Prints 'slave PATH' on stdout once the pty\n"
+      "is open."};
   std::string link, control, state_file, ids_text = "1-18", config;
   int start_ticks = 2048, spread = 0;
   double duration_s = 0;

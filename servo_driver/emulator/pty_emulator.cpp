@@ -121,6 +121,16 @@ std::string PtyEmulator::Execute(const std::string& line) {
     faults->silent = cmd == "silent";
     return "ok";
   }
+  if (cmd == "mute" || cmd == "unmute") {
+    int leg = 0;
+    if (!(in >> leg) || leg < 1 || leg > 6) return "error: " + cmd + " needs a leg 1..6";
+    for (int id = 3 * leg - 2; id <= 3 * leg; ++id) {
+      Faults* f = bus_.FaultsOf(static_cast<uint8_t>(id));
+      if (!f) return "error: leg " + std::to_string(leg) + " has no servo " + std::to_string(id);
+      f->silent = cmd == "mute";
+    }
+    return "ok";
+  }
   if (cmd == "bad-crc" || cmd == "short") {
     if (!servo_arg(&servo, &faults)) return "error: " + cmd + " needs a servo id";
     int n = 1;

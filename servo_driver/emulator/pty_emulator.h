@@ -8,6 +8,8 @@
 // USB adapter is pulled) and removes the symlink; replug opens a new pty and points the
 // symlink at it. Control commands (Execute(), or lines written to the control FIFO):
 //   silent ID | answer ID          cut a servo off the bus / put it back
+//   mute LEG | unmute LEG          the same for the three servos of leg LEG (1..6), the
+//                                  leg-major ids 3 LEG - 2, 3 LEG - 1, 3 LEG (calibration.toml)
 //   bad-crc ID [N]                 corrupt the CRC of its next N replies (default 1, -1 all)
 //   short ID [N]                   cut its next N replies short by 3 bytes
 //   hw-error ID BITS               set Hardware Error Status bits (e.g. 0x04 overheating)
