@@ -19,8 +19,8 @@ struct LegMonitorConfig {
   /// one-tick limit of 0.119 rad against a 50 ms servo lag); a limp leg in the stance stays
   /// 0.2-0.3 rad off for a second before it folds (five_legs_walking_test). So 0.2 rad held
   /// for 5 states (0.1 s at 50 Hz).
-  /// Only while no leg has failed: then the others carry more and may lag at their torque
-  /// limit.
+  /// Only a leg off track alone counts (several at once: the robot held, not a leg), and only
+  /// while no leg has failed (then the others carry more and may lag at their torque limit).
   double tracking_error_rad = 0.2;
   int tracking_states = 5;
   /// A leg is lost when some of its joints are invalid (not read: a servo not answering, the

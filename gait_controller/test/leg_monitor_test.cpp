@@ -71,6 +71,17 @@ TEST(LegMonitorTest, ALegThatStopsAnsweringIsLost) {
   EXPECT_NE(m.reason(5).find("not answering"), std::string::npos) << m.reason(5);
 }
 
+TEST(LegMonitorTest, TwoLegsOffTrackAtOnceAreTheRobotHeldNotALeg) {
+  // A driver holding every servo while the gait swings a pair: both swinging legs lag.
+  LegMonitorConfig c;
+  LegMonitor m(c);
+  Feed f;
+  f.pos[JointIndex(0, 1)] += 1;
+  f.pos[JointIndex(3, 1)] += 1;
+  for (int n = 0; n < 10 * c.tracking_states; ++n) m.Observe(f.cmd, f.pos, f.valid);
+  EXPECT_FALSE(m.any_failed());
+}
+
 TEST(LegMonitorTest, ALostPortFailsNoLeg) {
   // Every joint invalid (the port is gone), or two legs at once: the bus, not a leg.
   LegMonitorConfig c;
