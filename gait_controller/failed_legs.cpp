@@ -37,8 +37,8 @@ const GaitTable& GaitCore::TableInForce() const {
   return *GaitByName(s_.gait.name);
 }
 
-Eigen::Vector2d GaitCore::SupportShiftGoal() const {
-  if (num_failed() == 0) return Eigen::Vector2d::Zero();
+Eigen::Vector3d GaitCore::SupportShiftGoal() const {
+  if (num_failed() == 0) return Eigen::Vector3d::Zero();
   // The centroid of the remaining home feet, less the centre of mass's own offset with the
   // failed legs held up (their links pull it towards them): the centre of mass, not the
   // body centre, goes over the centroid.
@@ -54,7 +54,11 @@ Eigen::Vector2d GaitCore::SupportShiftGoal() const {
     ++n;
   }
   centroid /= std::max(n, 1);
-  return model_.config.support_shift_factor * (centroid - CentreOfMass(model_.kin, q).head<2>());
+  const Eigen::Vector2d planar =
+      model_.config.support_shift_factor * (centroid - CentreOfMass(model_.kin, q).head<2>());
+  // Up: the body at least failed_body_raise_m above its home height, whatever the offset.
+  const double raise = std::max(0.0, model_.config.failed_body_raise_m - s_.offset[2]);
+  return Eigen::Vector3d(planar.x(), planar.y(), raise);
 }
 
 bool GaitCore::SupportShiftDone() const { return s_.support_shift == SupportShiftGoal(); }
@@ -82,7 +86,7 @@ void GaitCore::HoldFailedLegs() {
 
 Eigen::Isometry3d GaitCore::ToNeutral() const {
   BodyOffset offset = s_.offset;
-  offset.head<2>() += s_.support_shift;
+  offset.head<3>() += s_.support_shift;
   return BodyOffsetPose(offset);
 }
 

@@ -145,16 +145,16 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
     }
   }
   // The support shift (failed_legs.cpp) moves the body on top of the offset, towards its goal.
-  const Eigen::Vector2d shift_goal = to_neutral ? Eigen::Vector2d::Zero() : SupportShiftGoal();
-  Eigen::Vector2d shift = s_.support_shift;
-  const Eigen::Vector2d to_goal = shift_goal - shift;
+  const Eigen::Vector3d shift_goal = to_neutral ? Eigen::Vector3d::Zero() : SupportShiftGoal();
+  Eigen::Vector3d shift = s_.support_shift;
+  const Eigen::Vector3d to_goal = shift_goal - shift;
   const double max_shift = model_.config.support_shift_speed_m_s * model_.dt;
   shift = to_goal.norm() <= max_shift ? shift_goal
-                                      : Eigen::Vector2d(shift + to_goal.normalized() * max_shift);
+                                      : Eigen::Vector3d(shift + to_goal.normalized() * max_shift);
   if (next == s_.offset && shift == s_.support_shift) return;
   BodyOffset from = s_.offset, to = next;
-  from.head<2>() += s_.support_shift;
-  to.head<2>() += shift;
+  from.head<3>() += s_.support_shift;
+  to.head<3>() += shift;
   // The body moves by T_b (old body frame -> new); planted feet by its inverse.
   const Eigen::Isometry3d tb = BodyOffsetPose(from).inverse() * BodyOffsetPose(to);
   const Eigen::Isometry3d tb_inv = tb.inverse();

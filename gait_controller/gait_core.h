@@ -108,7 +108,7 @@ struct GaitState {
   // Failed legs: lifted clear and held in the centre frame; the gait walks without them.
   std::array<bool, kNumLegs> failed{};
   std::array<bool, kNumLegs> returning{};  // no longer failed, on its way down to home
-  Eigen::Vector2d support_shift = Eigen::Vector2d::Zero();  // m, body towards the stance
+  Eigen::Vector3d support_shift = Eigen::Vector3d::Zero();  // m, body towards the stance, and up
   double stability_margin_m = 0;                            // of the commanded stance
 };
 
@@ -177,7 +177,7 @@ class GaitCore {
   const std::array<bool, kNumLegs>& failed_legs() const { return s_.failed; }
   int num_failed() const;
   /// The body's shift towards the remaining feet, neutral frame x, y, metres.
-  const Eigen::Vector2d& support_shift() const { return s_.support_shift; }
+  const Eigen::Vector3d& support_shift() const { return s_.support_shift; }
   /// Static stability margin of the commanded stance after the last Step, metres
   /// (static_stability.h): feet on the ground = legs neither lifted nor failed.
   double stability_margin() const { return s_.stability_margin_m; }
@@ -201,7 +201,7 @@ class GaitCore {
   bool AwaitTouchdown();  // at the end of a swing: wait one more tick for its feet? (touchdown.cpp)
   // Failed legs (failed_legs.cpp).
   const GaitTable& TableInForce() const;
-  Eigen::Vector2d SupportShiftGoal() const;
+  Eigen::Vector3d SupportShiftGoal() const;
   bool SupportShiftDone() const;
   void HoldFailedLegs();
   void UpdateStabilityMargin();

@@ -59,6 +59,8 @@ void GaitCoreConfig::Validate() const {
        {failed_leg_lift_m, failed_leg_speed_m_s, support_shift_speed_m_s, support_shift_factor})
     if (!(std::isfinite(v) && v >= 0 && v <= 10))
       fail("failed-leg lift, speeds and shift factor must be in 0..10");
+  if (!(std::isfinite(failed_body_raise_m) && std::abs(failed_body_raise_m) <= 0.1))
+    fail("failed-leg body raise must be in -0.1..0.1 m");
 }
 
 }  // namespace hexapod::gait

@@ -89,6 +89,11 @@ struct GaitCoreConfig {
   /// lose it (five_legs_test: 0.9 cm at 1, 1.6 cm at 1.25, 2.3 cm at 1.5 with the joints
   /// at their limits five times as often).
   double support_shift_factor = 1.25;
+  /// With a leg failed the body also rises, with the shift, to this far above its home height
+  /// (less what the body offset already raises it): a dead leg hangs from its joint stops and,
+  /// with the body at home height, a dead front leg's femur and tibia drag on the ground in
+  /// front of the other feet (failed_legs.cpp, gait_controller/README.md).
+  double failed_body_raise_m = 0.05;
 
   /// Defaults from the description: rate, gait, stand duration, servo step.
   static GaitCoreConfig FromDescription(const RobotDescription& robot);

@@ -101,7 +101,8 @@ FailedWalk Walk(int leg, int fail_at, int ticks) {
     last = g.joints();
     if (t < fail_at) continue;
     if (r.switch_tick < 0 && g.table().name == FiveLegGait(leg).name) r.switch_tick = t - fail_at;
-    if (r.shifted_tick < 0 && (g.support_shift().norm() > 0.03)) r.shifted_tick = t - fail_at;
+    if (r.shifted_tick < 0 && (g.support_shift().head<2>().norm() > 0.03))
+      r.shifted_tick = t - fail_at;
     if (r.shifted_tick >= 0 && r.switch_tick >= 0)
       r.lowest_margin_after = std::min(r.lowest_margin_after, g.stability_margin());
     if (r.switch_tick >= 0 && g.walking() && g.table().phases[g.phase()][leg])
@@ -170,6 +171,38 @@ TEST(FiveLegGaitTest, TheFullGaitReturnsWhenTheFailureIsCleared) {
   }
   EXPECT_GT(lifted, 20);
   EXPECT_LT(lifted, 50);
+}
+
+TEST(FiveLegGaitTest, TheBodyRisesOnFiveLegsAndStaysInTheLegsReachWithTheBodyRaisedToo) {
+  // A dead leg hangs from its stops: on five legs the body goes up to failed_body_raise_m
+  // above its home height (the support shift's z, less a raise the body offset already
+  // has), and the joints stay inside their limits with few ticks at one.
+  for (const double lift_m_s : {0.0, 0.05}) {
+    GaitCore g = Standing();
+    MotionCommand c;
+    c.walk_m = Eigen::Vector2d(Robot().gait.stride_m, 0);
+    c.body_velocity.z() = lift_m_s;
+    for (int t = 0; t < 60; ++t) g.Step(c);
+    const double z_before = g.body_offset()[2];
+    g.SetFailedLegs(Only(0));
+    for (int t = 0; t < 400; ++t) {
+      g.Step(c);
+      for (int i = 0; i < kNumLegs; ++i)
+        for (int j = 0; j < 3; ++j) {
+          ASSERT_TRUE(std::isfinite(g.joints()[i][j]));
+          ASSERT_GE(g.joints()[i][j], Robot().joint_min_rad[j]);
+          ASSERT_LE(g.joints()[i][j], Robot().joint_max_rad[j]);
+        }
+    }
+    SCOPED_TRACE("body lifted at " + std::to_string(lift_m_s) + " m/s");
+    EXPECT_EQ(g.table().name, "five-1");
+    EXPECT_EQ(g.body_offset()[2], z_before);
+    EXPECT_NEAR(g.body_offset()[2] + g.support_shift().z(),
+                std::max(z_before, g.config().failed_body_raise_m), 1e-12);
+    EXPECT_LT(g.support_shift().x(), -0.03);  // away from the front leg
+    EXPECT_GT(g.stability_margin(), 0.01);
+    EXPECT_LT(g.saturation_count(), 100);
+  }
 }
 
 TEST(FiveLegGaitTest, TwoFailedLegsStandStill) {

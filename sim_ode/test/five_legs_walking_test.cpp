@@ -40,6 +40,7 @@ struct WalkRun {
   std::string gait;            // at the end
   std::string failure;         // the controller's reason for the failed leg
   int64_t cycle_ticks = 0;     // intact: ticks per pair-gait cycle while walking
+  int64_t link_contacts = 0;   // physics steps with the body or a link on the ground
 };
 
 // The ground truth's margin: the feet on the ground, by walking_test's rule (touching, or
@@ -111,6 +112,7 @@ WalkRun Walk(int failed_leg) {
   r.speed_m_s = (sim.observation().truth.body.position.x() - x_steady) /
                 ((end_tick - steady_tick) / Robot().gait.control_rate_hz);
   r.gait = controller.Status().gait_name;
+  r.link_contacts = sim.statistics().non_foot_contact_steps;
   r.cycle_ticks = swings > 0 ? 3 * walking_ticks / swings : 0;
   return r;
 }
@@ -127,10 +129,12 @@ TEST_P(FiveLegsWalkingTest, SwitchesWithinACycleAndWalksStablyOnFiveLegs) {
   const WalkRun r = Walk(leg);
   std::printf(
       "leg %d: switch after %lld ticks (pair cycle %lld), lowest true margin %.4f m, "
-      "speed %.4f m/s (intact %.4f m/s, %.0f %%), max tilt %.3f rad, body %.4f m up\n",
+      "speed %.4f m/s (intact %.4f m/s, %.0f %%), max tilt %.3f rad, body %.4f m up, "
+      "%lld physics steps with a link on the ground\n",
       leg + 1, static_cast<long long>(r.switch_tick - r.fail_tick),
       static_cast<long long>(Intact().cycle_ticks), r.lowest_margin_m, r.speed_m_s,
-      Intact().speed_m_s, 100 * r.speed_m_s / Intact().speed_m_s, r.max_tilt_rad, r.lowest_body_m);
+      Intact().speed_m_s, 100 * r.speed_m_s / Intact().speed_m_s, r.max_tilt_rad, r.lowest_body_m,
+      static_cast<long long>(r.link_contacts));
   ASSERT_GE(r.switch_tick, r.fail_tick) << "never switched to the five-leg gait";
   EXPECT_NE(r.failure.find("cannot track"), std::string::npos) << r.failure;
   EXPECT_EQ(r.gait, "five-" + std::to_string(leg + 1));
@@ -141,11 +145,6 @@ TEST_P(FiveLegsWalkingTest, SwitchesWithinACycleAndWalksStablyOnFiveLegs) {
   EXPECT_LE(r.max_tilt_rad, kMaxTiltRad);
 }
 
-TEST(FiveLegsWalkingKnownFailureTest, DISABLED_Leg1) {
-  const WalkRun r = Walk(0);
-  EXPECT_GT(r.lowest_margin_m, 0);
-}
-
 TEST(FiveLegsWalkingIntactTest, NoLegFailsWhileTheSixWalk) {
   const WalkRun& r = Intact();
   EXPECT_EQ(r.switch_tick, -1);
@@ -154,10 +153,7 @@ TEST(FiveLegsWalkingIntactTest, NoLegFailsWhileTheSixWalk) {
   EXPECT_GT(r.cycle_ticks, 3 * (Robot().gait.k_max + 1) - 1);
 }
 
-// Leg 1 (the front leg, walking forward) is left out: with it gone, leg 2 carries the front
-// at its torque limit, lags, and for a moment the true margin falls to -0.087 m (the other
-// criteria hold: 76 % of the intact speed, tilt 0.051 rad). DISABLED_Leg1 shows it.
-INSTANTIATE_TEST_SUITE_P(EachLeg, FiveLegsWalkingTest, ::testing::Range(2, 7),
+INSTANTIATE_TEST_SUITE_P(EachLeg, FiveLegsWalkingTest, ::testing::Range(1, 7),
                          [](const auto& info) { return "leg" + std::to_string(info.param); });
 
 }  // namespace
