@@ -14,6 +14,11 @@ hexapod_data(DESTINATION sim COMPONENT sim FILES config/sim.toml)
 add_library(hexapod_sim_lcm STATIC sim_lcm.cpp)
 target_link_libraries(hexapod_sim_lcm PUBLIC hexapod_sim_core hexapod_lcmtypes)
 
+# The simulator walked in lockstep by the controller, in one process (five_legs_walking_test,
+# gait_controller/bench/five_legs_bench).
+add_library(hexapod_lockstep_walk STATIC lockstep_walk.cpp)
+target_link_libraries(hexapod_lockstep_walk PUBLIC hexapod_sim_lcm hexapod_controller_lcm)
+
 add_executable(hexapod-sim main.cpp sim_options.cpp sim_publisher.cpp)
 target_link_libraries(hexapod-sim PRIVATE hexapod_sim_lcm hexapod_bus CLI11::CLI11)
 install(TARGETS hexapod-sim COMPONENT sim)
@@ -30,7 +35,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME walking_test SOURCES test/walking_test.cpp LIBS hexapod_sim_lcm hexapod_controller_lcm hexapod_command_script TIMEOUT 600)
   # A leg fails while walking: the controller walks on five (one run per leg, about 1 s each).
   hexapod_add_test(NAME five_legs_walking_test SOURCES test/five_legs_walking_test.cpp
-    LIBS hexapod_sim_lcm hexapod_controller_lcm TIMEOUT 300)
+    LIBS hexapod_lockstep_walk TIMEOUT 300)
   # The process itself over real udpm, inside a private network namespace.
   hexapod_add_test(NAME sim_lockstep_test SOURCES test/sim_lockstep_test.cpp
     LIBS hexapod_bus hexapod_robot nlohmann_json::nlohmann_json hexapod_test_support NETNS TIMEOUT 300)
@@ -38,6 +43,10 @@ if(HEXAPOD_BUILD_TESTS)
 endif()
 
 if(HEXAPOD_BUILD_BENCHMARKS)
+  # By hand: gait_controller/bench/five_legs_bench.sh (speeds, margins, tilts of every gait).
+  add_executable(five_legs_bench ${PROJECT_SOURCE_DIR}/gait_controller/bench/five_legs_bench.cpp)
+  target_link_libraries(five_legs_bench PRIVATE hexapod_lockstep_walk)
+  set_target_properties(five_legs_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   add_executable(sim_benchmark bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark PRIVATE hexapod_sim_core benchmark::benchmark)
   set_target_properties(sim_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
