@@ -34,8 +34,8 @@ int Run(const Options& opt) {
   if (opt.stepper == "step") config.stepper = Stepper::kStep;
   if (opt.stepper == "quickstep") config.stepper = Stepper::kQuickStep;
   const StartPose start = ParseStartPose(opt.start);
-  const std::optional<LegFailure> fail_leg =
-      opt.fail_leg.empty() ? std::nullopt : std::optional<LegFailure>(ParseFailLeg(opt.fail_leg));
+  // --fail-leg: leg 0 = none.
+  const LegFailure fail_leg = opt.fail_leg.empty() ? LegFailure{} : ParseFailLeg(opt.fail_leg);
   // Lockstep runs as fast as the controller answers unless a speed is asked for.
   const double speed = opt.speed.value_or(opt.lockstep ? 0.0 : 1.0);
   const bus::RobotChannels ch(opt.bus.robot);
@@ -67,10 +67,11 @@ int Run(const Options& opt) {
   };
   publisher.Publish(sim.observation());
   while (!done()) {
-    if (fail_leg && !sim.leg_failed(fail_leg->leg - 1) && sim.time_s() >= fail_leg->at_s - 1e-9) {
-      sim.FailLeg(fail_leg->leg - 1);
+    if (fail_leg.leg > 0 && !sim.leg_failed(fail_leg.leg - 1) &&
+        sim.time_s() >= fail_leg.at_s - 1e-9) {
+      sim.FailLeg(fail_leg.leg - 1);
       if (!opt.quiet)
-        std::fprintf(stderr, "hexapod-sim: leg %d lost torque at %.3f s\n", fail_leg->leg,
+        std::fprintf(stderr, "hexapod-sim: leg %d lost torque at %.3f s\n", fail_leg.leg,
                      sim.time_s());
     }
     if (opt.lockstep) {

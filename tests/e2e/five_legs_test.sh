@@ -40,7 +40,7 @@ exec 3>&-
 
 "$bin/hexapod-log" export "$work/five.lcmlog" --channel HEXAPOD_GAIT_STATUS --format csv >"$work/status.csv"
 # The status from the mute on: walking on the full gait first, then leg 3 failed, five-3.
-read -r walked failed five reason < <(awk -F, -v l=$((leg - 1)) '
+read -r walked failed five reason < <(awk -F, -v l="leg$leg" '
   NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "gait_name") g = i; if ($i == "walking") w = i
             if ($i == "leg_failed_" l) f = i; if ($i == "leg_failure_" l) r = i }; next }
   $w == "true" && $g == "pair" && !failed { walked++ }
@@ -59,7 +59,7 @@ hi=$(sed -n 's/^max *= *\[\(.*\)\].*/\1/p' "$cfg" | tr -d ' ')
 "$bin/hexapod-log" export "$work/five.lcmlog" --channel HEXAPOD_JOINT_CMD --format csv |
   awk -F, -v lo="$lo" -v hi="$hi" '
     BEGIN { split(lo, mn, ","); split(hi, mx, ",") }
-    NR == 1 { for (i = 1; i <= NF; i++) if ($i == "position_0") p = i; next }
+    NR == 1 { for (i = 1; i <= NF; i++) if ($i == "position_leg1_hip") p = i; next }
     {
       n++
       for (j = 0; j < 18; j++) {
