@@ -16,8 +16,11 @@ target_link_libraries(hexapod_sim_lcm PUBLIC hexapod_sim_core hexapod_lcmtypes)
 
 # The simulator walked in lockstep by the controller, in one process (five_legs_walking_test,
 # gait_controller/bench/five_legs_bench).
+add_library(hexapod_true_stability STATIC true_stability.cpp)
+target_link_libraries(hexapod_true_stability PUBLIC hexapod_sim_core hexapod_gait_core)
 add_library(hexapod_lockstep_walk STATIC lockstep_walk.cpp)
-target_link_libraries(hexapod_lockstep_walk PUBLIC hexapod_sim_lcm hexapod_controller_lcm)
+target_link_libraries(hexapod_lockstep_walk PUBLIC hexapod_sim_lcm hexapod_controller_lcm
+                      hexapod_true_stability)
 
 add_executable(hexapod-sim main.cpp sim_options.cpp sim_publisher.cpp)
 target_link_libraries(hexapod-sim PRIVATE hexapod_sim_lcm hexapod_bus CLI11::CLI11)

@@ -5,30 +5,10 @@
 #include <vector>
 
 #include "gait_controller/controller_lcm.h"
-#include "gait_controller/static_stability.h"
 #include "sim_ode/sim_lcm.h"
+#include "sim_ode/true_stability.h"
 
 namespace hexapod::sim {
-
-double TrueStabilityMargin(const Simulator& sim, int failed_leg) {
-  constexpr double kOnGroundM = 1e-3;
-  const RobotDescription& r = sim.robot();
-  const Truth& t = sim.observation().truth;
-  const double link_mass[3] = {r.coxa.mass_kg, r.femur.mass_kg, r.tibia.mass_kg};
-  Eigen::Vector3d moment = r.body_mass_kg * t.body.position;
-  double mass = r.body_mass_kg;
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    for (int link = 0; link < 3; ++link) {
-      moment += link_mass[link] * sim.model().LinkPose(leg, link).position;
-      mass += link_mass[link];
-    }
-  std::vector<Eigen::Vector2d> support;
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    if (leg != failed_leg &&
-        (t.foot_contact[leg] || t.foot_position[leg].z() - r.foot_radius_m < kOnGroundM))
-      support.push_back(t.foot_position[leg].head<2>());
-  return gait::StaticStabilityMargin(support, (moment / mass).head<2>());
-}
 
 LockstepWalk WalkInLockstep(const RobotDescription& robot, const LockstepWalkOptions& o) {
   Simulator sim(robot, LoadSimConfig(DefaultSimConfigPath()));

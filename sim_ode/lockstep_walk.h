@@ -35,12 +35,6 @@ struct LockstepWalk {
   int64_t rejected_commands = 0;  // joint commands the simulator refused
 };
 
-/// The ground truth's static margin (m): the feet touching or within 1 mm of the ground (a
-/// planted foot of the statically indeterminate stance may hover a few tenths of a
-/// millimetre), `failed_leg`'s left out (limp, it carries nothing), against the centre of
-/// mass of the body and the eighteen links.
-double TrueStabilityMargin(const Simulator& sim, int failed_leg);
-
 LockstepWalk WalkInLockstep(const RobotDescription& robot, const LockstepWalkOptions& options);
 
 }  // namespace hexapod::sim

@@ -7,10 +7,10 @@
 # hexapod-sweep        the shell: flags, child processes for the points, progress line
 
 add_library(hexapod_sweep STATIC
-  axis.cpp grid.cpp settings.cpp stability_margin.cpp foot_slip.cpp metrics.cpp mission.cpp
+  axis.cpp grid.cpp settings.cpp foot_slip.cpp metrics.cpp mission.cpp
   sweep_plan.cpp point_result.cpp results_csv.cpp heatmap.cpp slurm_script.cpp)
 target_include_directories(hexapod_sweep PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_sweep PUBLIC hexapod_sim_lcm hexapod_controller_lcm hexapod_command_script
+target_link_libraries(hexapod_sweep PUBLIC hexapod_sim_lcm hexapod_true_stability hexapod_controller_lcm hexapod_command_script
   PRIVATE hexapod_log_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_library(hexapod_sweep_files STATIC sweep_dir.cpp)

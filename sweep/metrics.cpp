@@ -7,14 +7,13 @@
 #include <numbers>
 
 #include "robot_model/attitude.h"
-#include "sweep/stability_margin.h"
+#include "sim_ode/true_stability.h"
 
 namespace hexapod::sweep {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kGravity = 9.81;    // m/s^2, as in the simulator
-constexpr double kAirborneM = 1e-3;  // clearance above which a foot is in the air (walking_test)
+constexpr double kGravity = 9.81;  // m/s^2, as in the simulator
 
 }  // namespace
 
@@ -84,7 +83,7 @@ void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& tele
     for (int leg = 0; leg < kNumLegs; ++leg) any_lifted |= st.lifted[leg];
     if (st.mode == gait_status_t::MODE_STANDING && !any_lifted) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (!t.foot_contact[leg] && t.foot_position[leg].z() - robot_.foot_radius_m > kAirborneM) {
+        if (!sim::FootOnGround(robot_, t, leg)) {
           ++m_.standing_foot_up_ticks;
           break;
         }
@@ -110,21 +109,13 @@ void MetricsRecorder::OnTick(const sim::Simulator& sim, const teleop_cmd_t& tele
   if (!st.awaiting_touchdown && lifted < kNumLegs)
     commanded_turn_rad_ += teleop.yaw_rate * dt * lifted / (kNumLegs - lifted);
 
-  std::vector<Eigen::Vector2d> support;
   bool exact = true;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    // On the ground: touching, or within 1 mm of it (a planted foot of the statically
-    // indeterminate stance may unload and hover a few tenths of a millimetre; it still
-    // stands where it is).
-    const bool touching = t.foot_contact[leg];
-    const double clearance = t.foot_position[leg].z() - robot_.foot_radius_m;
-    const bool in_air = !touching && clearance > kAirborneM;
-    if (!in_air) support.push_back(t.foot_position[leg].head<2>());
+    const bool in_air = !sim::FootOnGround(robot_, t, leg);
     if (st.lifted[leg] ? (!in_air && !st.awaiting_touchdown) : in_air) exact = false;
   }
   if (!exact) ++m_.not_lifted_pair_ticks;
-  const Eigen::Vector2d com = CentreOfMass(robot_, model).head<2>();
-  m_.min_stability_margin_m = std::min(m_.min_stability_margin_m, StabilityMargin(support, com));
+  m_.min_stability_margin_m = std::min(m_.min_stability_margin_m, sim::TrueStabilityMargin(sim));
 }
 
 MissionMetrics MetricsRecorder::Finish(const sim::Simulator& sim) const {

@@ -1,6 +1,6 @@
-// Tests sweep/stability_margin.cpp, sweep/foot_slip.cpp, sweep/metrics.cpp and
-// sweep/mission.cpp: the margin's geometry, slide without rolling, and a short simulated
-// walk whose figures say what the robot did, the same bits on every run.
+// Tests sweep/foot_slip.cpp, sweep/metrics.cpp and sweep/mission.cpp: slide without rolling,
+// and a short simulated walk whose figures say what the robot did, the same bits on every run
+// (the margin's geometry: gait_controller/test/static_stability_test.cpp).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,27 +11,11 @@
 #include "sim_ode/sim_config.h"
 #include "sweep/foot_slip.h"
 #include "sweep/mission.h"
-#include "sweep/stability_margin.h"
 
 namespace hexapod::sweep {
 namespace {
 
 using Eigen::Vector2d;
-
-TEST(StabilityMarginTest, InsideIsTheDistanceToTheNearestEdge) {
-  const std::vector<Vector2d> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {0, 0.5}};
-  EXPECT_DOUBLE_EQ(StabilityMargin(square, {0, 0}), 1.0);
-  EXPECT_DOUBLE_EQ(StabilityMargin(square, {0.75, 0}), 0.25);
-  EXPECT_DOUBLE_EQ(StabilityMargin(square, {0, 1}), 0.0);   // on an edge
-  EXPECT_DOUBLE_EQ(StabilityMargin(square, {3, 0}), -2.0);  // outside
-}
-
-TEST(StabilityMarginTest, FewerThanThreeFeetNeverBalance) {
-  EXPECT_DOUBLE_EQ(StabilityMargin({{-1, 0}, {1, 0}}, {0, 0.5}), -0.5);
-  EXPECT_DOUBLE_EQ(StabilityMargin({{-1, 0}, {1, 0}, {0, 0}}, {0, 0}), -0.0);  // collinear
-  EXPECT_DOUBLE_EQ(StabilityMargin({{2, 0}}, {0, 0}), -2.0);
-  EXPECT_EQ(StabilityMargin({}, {0, 0}), -std::numeric_limits<double>::infinity());
-}
 
 TEST(FootSlipTest, RollingIsNoSlide) {
   // A ball of radius r rolling along +x: its centre moves r * angle, turning about +y.
