@@ -40,8 +40,10 @@ int Collect(const std::string& dir) {
               heatmap.c_str());
   if (c.missing.empty()) return 0;
   std::string list;
-  for (size_t i = 0; i < c.missing.size() && i < 20; ++i)
-    list += " " + std::to_string(c.missing[i]);
+  for (size_t i = 0; i < c.missing.size() && i < 20; ++i) {
+    list += ' ';  // not " " + ...: GCC 12 warns falsely (-Wrestrict) on that
+    list += std::to_string(c.missing[i]);
+  }
   std::fprintf(stderr, "hexapod-sweep: %zu points missing:%s%s\n", c.missing.size(), list.c_str(),
                c.missing.size() > 20 ? " ..." : "");
   return 3;
