@@ -26,9 +26,6 @@ class MissionProgress {
  private:
   double every_s_;
   double next_s_ = 0;
-  bool have_status_ = false;
-  bool have_truth_ = false;
-  gait_status_t status_{};
   MissionReporter reporter_;
 };
 

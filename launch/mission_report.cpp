@@ -77,12 +77,17 @@ void MissionReporter::OnJointCmd(const joint_cmd_t& c) {
   last_tick_ = c.tick;
 }
 
+int64_t TotalRejected(const MissionReport& r) {
+  int64_t total = 0;
+  for (const auto& [reason, count] : r.rejects) total = bus::SaturatingAdd(total, count);
+  return total;
+}
+
 std::string FormatReport(const MissionReport& r) {
   std::ostringstream os;
   os.setf(std::ios::fixed);
   os.precision(3);
-  int64_t rejected = 0;
-  for (auto& [k, v] : r.rejects) rejected = bus::SaturatingAdd(rejected, v);
+  const int64_t rejected = TotalRejected(r);
   os << "mission: " << r.duration_s << " s of sim time\n"
      << "  distance (start to end)   " << r.distance_m << " m   (path " << r.path_length_m
      << " m)\n"

@@ -40,7 +40,10 @@ class MissionReporter {
   void OnTruth(const sim_truth_t& truth);
   void OnStatus(const gait_status_t& status);
   void OnJointCmd(const joint_cmd_t& cmd);
-  MissionReport Report() const { return report_; }
+  const MissionReport& Report() const { return report_; }
+  bool has_truth() const { return have_truth_; }
+  /// The latest gait status, nullptr before the first.
+  const gait_status_t* status() const { return have_status_ ? &status_ : nullptr; }
 
  private:
   MissionReport report_;
@@ -51,6 +54,9 @@ class MissionReporter {
   int64_t last_tick_ = -1;
   double walking_path_m_ = 0;
 };
+
+/// All rejected messages of the report, summed over the reasons.
+int64_t TotalRejected(const MissionReport& r);
 
 /// Human-readable lines, and the same as JSON.
 std::string FormatReport(const MissionReport& r);
