@@ -285,9 +285,9 @@ void Controller::WatchLegs(int64_t tick) {
   legs_reset_requested_ = false;
   // Legs are watched while standing, where the commands are the servos' to follow; the
   // measurement is the real robot's when it has one, as for touch-downs.
-  SourceState& source = hw_.observed_tick >= 0 && tick - hw_.observed_tick <= 2 ? hw_ : sim_;
-  const bool fresh = source.observed_tick >= 0 && tick - source.observed_tick <= 2;
-  if (core_.mode() == Mode::kStanding && fresh && source.observed_seq != source.monitored_seq) {
+  SourceState& source = hw_.ObservedAt(tick) ? hw_ : sim_;
+  if (core_.mode() == Mode::kStanding && source.ObservedAt(tick) &&
+      source.observed_seq != source.monitored_seq) {
     legs_.Observe(last_cmd_, source.position, source.valid);
     source.monitored_seq = source.observed_seq;
   }

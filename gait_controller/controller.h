@@ -116,7 +116,12 @@ class Controller {
     LegJointArray q{};
     int64_t seen_tick = -1;  // controller tick at which it arrived (-1: never)
     SequenceTracker seq;
-    bool FreshAt(int64_t tick) const { return seen_tick >= 0 && tick - seen_tick <= 2; }
+    bool FreshAt(int64_t tick) const { return Recent(seen_tick, tick); }
+    bool ObservedAt(int64_t tick) const { return Recent(observed_tick, tick); }
+    // Arrived at `arrival` (-1: never) and at most two ticks before `tick`.
+    static bool Recent(int64_t arrival, int64_t tick) {
+      return arrival >= 0 && tick - arrival <= 2;
+    }
     // The latest state, complete or not, for lost-leg detection.
     std::array<double, kNumJoints> position{};
     std::array<bool, kNumJoints> valid{};
