@@ -158,6 +158,7 @@ void VisitFields(const joint_state_t& m, V& v) {
   v.Field("source", m.source, Labels{.value_name = bus::JointSourceName});
   v.Field("tick", m.tick);
   v.Field("cmd_tick", m.cmd_tick);
+  v.Field("sample_offset_us", m.sample_offset_us);
   v.Field("position", m.position, Labels{Elements::kJoints});
   v.Field("velocity", m.velocity, Labels{Elements::kJoints});
   v.Field("effort", m.effort, Labels{Elements::kJoints});

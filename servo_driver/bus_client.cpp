@@ -11,6 +11,14 @@ int64_t BusClient::TimeoutUs(size_t request_bytes, size_t reply_bytes, int repli
          timing_.margin_us;
 }
 
+int64_t BusClient::WireUs(size_t bytes) const {
+  return static_cast<int64_t>(std::llround(bytes * 10.0 * 1e6 / timing_.baud));
+}
+
+void BusClient::NoteRequest(size_t request_bytes) {
+  last_request_end_us_ = bus_.NowUs() + WireUs(request_bytes);
+}
+
 void BusClient::NoteAlert(uint8_t id) {
   if (std::find(alerts_.begin(), alerts_.end(), id) == alerts_.end()) alerts_.push_back(id);
 }
@@ -92,6 +100,7 @@ std::vector<std::optional<Reply>> BusClient::Collect(const dxl::Bytes& request,
   };
 
   const size_t reply_bytes = ids.size() * (dxl::kStatusOverhead + std::max(data_length, 4));
+  NoteRequest(request.size());
   const IoStatus status = bus_.Transact(
       request, TimeoutUs(request.size(), reply_bytes, static_cast<int>(ids.size())), sink);
   counters_.crc_errors += crc;
@@ -139,7 +148,9 @@ bool BusClient::SyncWrite(uint16_t address, uint16_t length,
   }
   if (!DrainIfDirty()) return false;
   ++counters_.transactions;
-  if (bus_.Send(dxl::SyncWrite(address, length, entries)) == IoStatus::kPortLost) {
+  const dxl::Bytes request = dxl::SyncWrite(address, length, entries);
+  NoteRequest(request.size());
+  if (bus_.Send(request) == IoStatus::kPortLost) {
     ++counters_.port_errors;
     port_lost_ = true;
     return false;

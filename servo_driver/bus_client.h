@@ -59,6 +59,11 @@ class BusClient {
   /// Timeout for a request of `request_bytes` answered by `replies` status packets totalling
   /// `reply_bytes`: wire time of both at 10 bits per byte, the return delays, the margin.
   int64_t TimeoutUs(size_t request_bytes, size_t reply_bytes, int replies) const;
+  /// Wire time of `bytes` at the timing's baud (10 bits per byte), microseconds.
+  int64_t WireUs(size_t bytes) const;
+  /// The bus clock when the last byte of the last Sync Write or request went out (its start
+  /// plus its wire time): when the servos received it. 0 before any.
+  int64_t last_request_end_us() const { return last_request_end_us_; }
 
   /// Set when a transaction found the port lost; cleared by ClearPortLost().
   bool port_lost() const { return port_lost_; }
@@ -76,6 +81,8 @@ class BusClient {
   // `data_length` bytes (or any length when negative).
   std::vector<std::optional<Reply>> Collect(const dxl::Bytes& request, std::span<const uint8_t> ids,
                                             int data_length);
+  // Notes the bus clock at which `request_bytes` just started to go out.
+  void NoteRequest(size_t request_bytes);
   void NoteAlert(uint8_t id);
   // Drains the line when the last transaction may have left late replies in flight;
   // false when the port was lost doing so.
@@ -83,6 +90,7 @@ class BusClient {
 
   ServoBus& bus_;
   BusTiming timing_;
+  int64_t last_request_end_us_ = 0;
   BusCounters counters_;
   bool port_lost_ = false;
   bool line_dirty_ = false;

@@ -65,7 +65,10 @@ TimeoutAction ParseTimeoutAction(const std::string& text);
 FaultAction ParseFaultAction(const std::string& text);
 
 struct JointFeedback {
-  int64_t cmd_tick = -1;                      // tick of the last command written, -1 when none
+  int64_t cmd_tick = -1;  // tick of the last command written, -1 when none
+  // Bus microseconds from the end of the Sync Write that first applied command cmd_tick to
+  // the end of the Sync Read request that sampled these positions; -1 when none.
+  int64_t sample_offset_us = -1;
   std::array<double, kNumJoints> position{};  // radians
   std::array<double, kNumJoints> velocity{};  // rad/s
   std::array<double, kNumJoints> effort{};    // N*m
@@ -168,6 +171,7 @@ class ServoDriver {
   bool new_command_ = false;
   bool estop_requested_ = false;
   int64_t last_written_tick_ = -1;
+  int64_t last_written_tick_us_ = 0;  // bus clock: when last_written_tick_ was first applied
 
   // Goals and ramp, joint radians.
   std::array<double, kNumJoints> goal_{};

@@ -96,7 +96,12 @@ void ServoDriver::Run(int64_t now_us, double dt_s, CycleOutput*) {
     goal_[j] = next;
   }
   if (changed || new_command_) {
-    if (WriteGoals(goal_)) last_written_tick_ = command_.tick;
+    // A ramp or the speed limit may write the same command again: its application is the
+    // first write.
+    if (WriteGoals(goal_) && command_.tick != last_written_tick_) {
+      last_written_tick_ = command_.tick;
+      last_written_tick_us_ = client_.last_request_end_us();
+    }
   }
   new_command_ = false;
 }

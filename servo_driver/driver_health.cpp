@@ -17,6 +17,9 @@ void ServoDriver::ReadFeedback(CycleOutput* out) {
   if (ids.empty()) return;
   const auto replies = client_.SyncRead(kFeedbackAddress, kFeedbackLength, ids);
   if (client_.port_lost()) return;
+  if (last_written_tick_ >= 0) {
+    out->feedback.sample_offset_us = client_.last_request_end_us() - last_written_tick_us_;
+  }
   for (size_t k = 0; k < ids.size(); ++k) {
     const int j = cal_.JointOfId(ids[k]);
     ServoHealth& h = status_.servos[j];

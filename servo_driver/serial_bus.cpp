@@ -41,12 +41,14 @@ LibSerial::BaudRate ToLibSerial(int baud) {
   }
 }
 
-int64_t NowUs() {
+int64_t SteadyMicros() {
   using namespace std::chrono;
   return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
+
+int64_t SerialBus::NowUs() const { return SteadyMicros(); }
 
 bool SupportedBaud(int baud) {
   try {
@@ -174,11 +176,11 @@ IoStatus SerialBus::Send(std::span<const uint8_t> request) {
 IoStatus SerialBus::Drain(int64_t quiet_us, int64_t max_us) {
   if (!IsOpen()) return Lost("not open");
   const int fd = port_->GetFileDescriptor();
-  const int64_t end = NowUs() + max_us;
+  const int64_t end = SteadyMicros() + max_us;
   uint8_t buf[512];
-  while (NowUs() < end) {
+  while (SteadyMicros() < end) {
     pollfd pfd{fd, POLLIN, 0};
-    const int64_t wait = std::min(quiet_us, std::max<int64_t>(0, end - NowUs()));
+    const int64_t wait = std::min(quiet_us, std::max<int64_t>(0, end - SteadyMicros()));
     const timespec ts{static_cast<time_t>(wait / 1000000),
                       static_cast<long>(wait % 1000000) * 1000};
     const int r = ppoll(&pfd, 1, &ts, nullptr);
@@ -207,10 +209,10 @@ IoStatus SerialBus::Transact(std::span<const uint8_t> request, int64_t timeout_u
     return Lost(std::string("flush failed: ") + e.what());
   }
   if (const IoStatus s = Send(request); s != IoStatus::kOk) return s;
-  const int64_t deadline = NowUs() + timeout_us;
+  const int64_t deadline = SteadyMicros() + timeout_us;
   uint8_t buf[512];
   while (true) {
-    const int64_t left = deadline - NowUs();
+    const int64_t left = deadline - SteadyMicros();
     if (left <= 0) return IoStatus::kTimeout;
     pollfd pfd{fd, POLLIN, 0};
     const timespec ts{static_cast<time_t>(left / 1000000),

@@ -36,6 +36,7 @@ class SerialBus : public ServoBus {
   IoStatus Send(std::span<const uint8_t> request) override;
   IoStatus Drain(int64_t quiet_us, int64_t max_us) override;
   std::string last_error() const override { return last_error_; }
+  int64_t NowUs() const override;
 
   const std::string& path() const { return path_; }
   /// What the low-latency settings did at the last open (for the log).

@@ -41,6 +41,9 @@ class ServoBus {
   /// have passed): after a timeout, so that late replies cannot pass for the next ones.
   virtual IoStatus Drain(int64_t quiet_us, int64_t max_us) = 0;
 
+  /// The bus's clock, microseconds (monotonic; the one its timeouts run on).
+  virtual int64_t NowUs() const = 0;
+
   /// Why the port was lost or could not be opened (for the status channel).
   virtual std::string last_error() const = 0;
 };

@@ -19,6 +19,7 @@ hexapod::joint_state_t ToJointState(const JointFeedback& f, int64_t utime) {
   m.source = hexapod::joint_state_t::SOURCE_HARDWARE;
   m.tick = -1;
   m.cmd_tick = f.cmd_tick;
+  m.sample_offset_us = f.cmd_tick < 0 ? -1 : f.sample_offset_us;
   for (int j = 0; j < kNumJoints; ++j) {
     // An invalid joint carries NaN: a reader that ignores `valid` gets a value every
     // process rejects, never a plausible wrong position.

@@ -34,6 +34,7 @@ hexapod::joint_state_t ToJointState(const Observation& o) {
   m.source = hexapod::joint_state_t::SOURCE_SIM;
   m.tick = o.tick;
   m.cmd_tick = o.cmd_tick;
+  m.sample_offset_us = o.sample_offset_us;
   for (int i = 0; i < kNumJoints; ++i) {
     m.position[i] = o.joints.position[i];
     m.velocity[i] = o.joints.velocity[i];

@@ -69,6 +69,7 @@ CommandResult Simulator::ApplyCommand(const JointCommand& cmd) {
   }
   torque_enable_ = cmd.torque_enable;
   cmd_tick_ = cmd.tick;
+  cmd_applied_tick_ = tick_;
   ++counters_.applied;
   counters_.clamped_joints += clamped;
   if (clamped > 0) ++counters_.clamped_commands;
@@ -139,6 +140,8 @@ void Simulator::Observe(const Eigen::Vector3d& mean_accel_world) {
   o.tick = tick_;
   o.time_s = time_s();
   o.cmd_tick = cmd_tick_;
+  o.sample_offset_us =
+      cmd_tick_ < 0 ? -1 : std::llround((tick_ - cmd_applied_tick_) * period_s_ * 1e6);
 
   // Truth.
   Truth& t = o.truth;

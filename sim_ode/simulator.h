@@ -74,6 +74,9 @@ struct Observation {
   int64_t tick = 0;
   double time_s = 0;      // sim time = tick * period
   int64_t cmd_tick = -1;  // tick of the last applied command, -1 = none yet
+  // Microseconds of sim time from applying command cmd_tick to this observation (the end
+  // of the period): one period in lockstep, more when commands stop; -1 with no command.
+  int64_t sample_offset_us = -1;
   JointReading joints;
   ImuReading imu;
   std::optional<GpsReading> gps;  // present on the ticks a fix is due
@@ -156,6 +159,7 @@ class Simulator {
   std::array<bool, kNumLegs> leg_failed_{};
   int64_t tick_ = 0;
   int64_t cmd_tick_ = -1;
+  int64_t cmd_applied_tick_ = 0;  // tick_ when command cmd_tick_ was applied
   std::unique_ptr<OdeModel> model_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

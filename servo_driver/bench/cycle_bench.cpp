@@ -101,6 +101,7 @@ class ReplayBus : public ServoBus {
   }
   IoStatus Drain(int64_t, int64_t) override { return IoStatus::kOk; }
   std::string last_error() const override { return ""; }
+  int64_t NowUs() const override { return live_->NowUs(); }
   void StartReplay() { replay_ = true; }
 
  private:

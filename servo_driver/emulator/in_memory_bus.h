@@ -27,6 +27,7 @@ class InMemoryBus : public ServoBus {
   /// Nothing arrives late in memory: returns at once.
   IoStatus Drain(int64_t, int64_t) override { return open_ ? IoStatus::kOk : IoStatus::kPortLost; }
   std::string last_error() const override { return last_error_; }
+  int64_t NowUs() const override { return *now_us_; }
 
   /// Unplugged: the port is lost at the next transaction and cannot be opened.
   void set_unplugged(bool unplugged) { unplugged_ = unplugged; }

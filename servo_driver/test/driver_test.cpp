@@ -144,6 +144,15 @@ TEST_F(DriverTest, BumplessRampThenTrackingReachesTheServosAsTheRightTicks) {
   EXPECT_EQ(GoalTicks(JointIndex(2, 1)),
             Cal().joints[JointIndex(2, 1)].RadToTicks(q[JointIndex(2, 1)]));
   EXPECT_EQ(out.feedback.cmd_tick, tick_);
+  // Sampled after the Sync Write, within the same cycle: the Sync Read request's wire time
+  // (about 40 bytes at 1 Mbaud, 0.4 ms) apart.
+  EXPECT_GT(out.feedback.sample_offset_us, 0);
+  EXPECT_LT(out.feedback.sample_offset_us, 1000);
+  // Without a new command, the next sample is one 10 ms cycle later, less the Sync Write
+  // that this cycle does not send (about 100 bytes, 1 ms).
+  const CycleOutput later = Step();
+  EXPECT_EQ(later.feedback.cmd_tick, tick_);
+  EXPECT_NEAR(later.feedback.sample_offset_us - out.feedback.sample_offset_us, 10000, 1500);
   // Feedback converges to the command in radians (within one tick).
   const CycleOutput settled = Run(1.0, &q);
   for (int j = 0; j < kNumJoints; ++j) {

@@ -43,6 +43,7 @@ TEST(SimulatorTest, StartsStandingInTheHomePose) {
   const Observation& o = sim.observation();
   EXPECT_EQ(o.tick, 0);
   EXPECT_EQ(o.cmd_tick, -1);
+  EXPECT_EQ(o.sample_offset_us, -1);
   EXPECT_NEAR(o.truth.body.position.z(), StandingHeight(Robot(), UniformPose(Robot().home_rad)),
               1e-12);
   for (int leg = 0; leg < kNumLegs; ++leg)
@@ -123,6 +124,11 @@ TEST(SimulatorTest, RejectsNonFiniteAndOutOfRangeCommandsAsTheServoDriverDoes) {
   EXPECT_EQ(sim.counters().applied, 1);
   sim.StepPeriod();
   EXPECT_EQ(sim.observation().cmd_tick, 5);
+  // Sampled at the end of the period that followed the command, then one period later.
+  const int64_t period_us = std::llround(sim.period_s() * 1e6);
+  EXPECT_EQ(sim.observation().sample_offset_us, period_us);
+  sim.StepPeriod();
+  EXPECT_EQ(sim.observation().sample_offset_us, 2 * period_us);
 }
 
 TEST(SimulatorTest, GoalsAreWholeEncoderTicks) {
