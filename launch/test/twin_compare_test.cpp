@@ -1,10 +1,14 @@
-// Tests launch/twin_compare.cpp: states are paired by command tick, not by arrival.
+// Tests launch/twin_compare.cpp: states are paired by command tick, not by arrival, and the
+// measured comparison finds the lag, the offset and the per-phase figures of known
+// synthetic trajectories.
 
 #include "launch/twin_compare.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <numbers>
 
 namespace hexapod::launch {
 namespace {
@@ -48,6 +52,120 @@ TEST(TwinCompareTest, SkipsInvalidAndNonFiniteJoints) {
   // A state that executed no command yet is not compared.
   c.Add(State(joint_state_t::SOURCE_SIM, -1, 0.0));
   EXPECT_EQ(c.Stats().pairs, 1);
+}
+
+// A joint trajectory q(t) (radians, t seconds) for every joint, with joint j scaled so the
+// joints differ.
+using Trajectory = std::function<double(int joint, double t_s)>;
+
+constexpr double kPeriodS = 0.02;
+
+joint_state_t Sampled(int8_t source, int64_t cmd_tick, int64_t offset_us, const Trajectory& q) {
+  joint_state_t s = State(source, cmd_tick, 0.0);
+  s.sample_offset_us = offset_us;
+  const double t = cmd_tick * kPeriodS + offset_us * 1e-6;
+  for (int j = 0; j < kNumJoints; ++j) s.position[j] = q(j, t);
+  return s;
+}
+
+// The simulator at the end of each 20 ms period, the hardware at 3 ms and 13 ms into it
+// (a 100 Hz driver), for `seconds`.
+void Feed(TwinComparer* c, const Trajectory& sim, const Trajectory& hw, double seconds = 4) {
+  for (int64_t k = 0; k < std::llround(seconds / kPeriodS); ++k) {
+    c->Add(Sampled(joint_state_t::SOURCE_HARDWARE, k, 3000, hw));
+    c->Add(Sampled(joint_state_t::SOURCE_HARDWARE, k, 13000, hw));
+    c->Add(Sampled(joint_state_t::SOURCE_SIM, k, 20000, sim));
+  }
+}
+
+double Sine(int j, double t) {
+  return 0.3 * (1 + 0.1 * j) * std::sin(2 * std::numbers::pi * 1.0 * t + 0.2 * j);
+}
+
+// Linear interpolation of the simulator's 50 Hz samples of a 1 Hz sine of amplitude up to
+// 0.81 rad (joint 17) errs by at most A w^2 h^2 / 8 = 0.81 * 39.5 * 0.02^2 / 8 = 1.6e-3 rad.
+constexpr double kInterpolationRad = 1.6e-3;
+
+TEST(TwinCompareTest, SameTrajectorySampledAtOtherInstantsMeasuresNearZero) {
+  TwinComparer c;
+  Feed(&c, Sine, Sine);
+  const TwinStats s = c.Stats();
+  // Pairing the first states of a tick compares instants 17 ms apart: a large figure.
+  EXPECT_GT(s.rms_rad, 0.02);
+  EXPECT_EQ(s.measured.samples, 398);  // tick 0's two hardware samples precede the sim's
+  EXPECT_LT(s.measured.max_abs_rad, kInterpolationRad);
+  EXPECT_NEAR(s.measured.lag_s, 0.0, 0.001);
+}
+
+TEST(TwinCompareTest, ASineDelayedBySevenMillisecondsIsALagOfSevenMilliseconds) {
+  TwinComparer c;
+  Feed(&c, Sine, [](int j, double t) { return Sine(j, t - 0.007); });
+  const TwinMeasure m = c.Stats().measured;
+  EXPECT_GT(m.rms_rad, 0.005);  // the delay itself: 0.3 * 2 pi * 0.007 / sqrt(2)
+  EXPECT_NEAR(m.lag_s, 0.007, 0.001);
+  EXPECT_LT(m.rms_after_lag_offset_rad, kInterpolationRad);
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR(m.offset_per_joint_rad[j], 0, 1e-3) << j;
+}
+
+TEST(TwinCompareTest, AConstantDifferenceIsReportedAsOffset) {
+  TwinComparer c;
+  const int knee2 = JointIndex(1, 1);  // leg 2's knee
+  Feed(&c, Sine, [&](int j, double t) { return Sine(j, t) + (j == knee2 ? -0.05 : 0); });
+  const TwinMeasure m = c.Stats().measured;
+  EXPECT_NEAR(m.lag_s, 0.0, 0.001);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_NEAR(m.offset_per_joint_rad[j], j == knee2 ? -0.05 : 0.0, 1e-4) << j;
+  }
+  EXPECT_NEAR(m.max_abs_per_joint_rad[knee2], 0.05, kInterpolationRad);
+  EXPECT_LT(m.rms_after_lag_offset_rad, kInterpolationRad);
+}
+
+TEST(TwinCompareTest, SplitsFiguresByTheLegsPhase) {
+  TwinComparer c;
+  // Leg 1 swings on odd ticks; its hip differs by 0.1 rad exactly then.
+  const int hip1 = JointIndex(0, 0);  // leg 1's hip
+  for (int64_t k = 0; k < 200; ++k) {
+    std::array<bool, kNumLegs> lifted{};
+    lifted[0] = k % 2 == 1;
+    c.AddPhase(k, lifted);
+  }
+  for (int64_t k = 0; k < 200; ++k) {
+    auto q = [&](int, double) { return 0.0; };
+    auto hw = [&](int j, double) { return j == hip1 && k % 2 == 1 ? 0.1 : 0.0; };
+    c.Add(Sampled(joint_state_t::SOURCE_SIM, k, 20000, q));
+    c.Add(Sampled(joint_state_t::SOURCE_HARDWARE, k, 10000, hw));
+  }
+  const TwinMeasure m = c.Stats().measured;
+  EXPECT_EQ(m.stance_rms_per_joint_rad[hip1], 0.0);
+  EXPECT_NEAR(m.swing_rms_per_joint_rad[hip1], 0.1, 1e-12);
+  EXPECT_NEAR(m.swing_max_abs_per_joint_rad[hip1], 0.1, 1e-12);
+  EXPECT_EQ(m.swing_rms_per_joint_rad[JointIndex(1, 0)], 0.0);
+  EXPECT_EQ(m.lag_s, 0.0);  // the simulator does not move: no lag to find
+  EXPECT_GT(m.stance_samples, 0);
+  EXPECT_GT(m.swing_samples, 0);
+}
+
+TEST(TwinCompareTest, StatesWithoutASampleOffsetOrWithGapsAreNotMeasured) {
+  TwinComparer c;
+  // No offset: left out of the measured figures (still paired by tick).
+  c.Add(State(joint_state_t::SOURCE_SIM, 1, 0.0));
+  joint_state_t hw = State(joint_state_t::SOURCE_HARDWARE, 1, 1.0);
+  hw.sample_offset_us = -1;
+  c.Add(hw);
+  EXPECT_EQ(c.Stats().pairs, 1);
+  EXPECT_EQ(c.Stats().measured.samples, 0);
+  // Simulator states 10 periods apart: the hardware sample between them is not bridged.
+  TwinComparer gap;
+  auto q = [](int, double) { return 0.0; };
+  gap.Add(Sampled(joint_state_t::SOURCE_SIM, 0, 20000, q));
+  gap.Add(Sampled(joint_state_t::SOURCE_SIM, 10, 20000, q));
+  gap.Add(Sampled(joint_state_t::SOURCE_HARDWARE, 5, 3000, q));
+  EXPECT_EQ(gap.Stats().measured.samples, 0);
+  // An absurd offset or tick is not a crash.
+  joint_state_t bad = State(joint_state_t::SOURCE_HARDWARE, INT64_MAX, 0.0);
+  bad.sample_offset_us = INT64_MAX;
+  gap.Add(bad);
+  EXPECT_EQ(gap.Stats().measured.samples, 0);
 }
 
 }  // namespace
