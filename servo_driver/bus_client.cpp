@@ -16,7 +16,9 @@ int64_t BusClient::WireUs(size_t bytes) const {
 }
 
 void BusClient::NoteRequest(size_t request_bytes) {
-  last_request_end_us_ = bus_.NowUs() + WireUs(request_bytes);
+  // A write call returns once the bytes are queued, before they are on the wire: a request
+  // sent right after another goes out once the other's last byte has.
+  last_request_end_us_ = std::max(bus_.NowUs(), last_request_end_us_) + WireUs(request_bytes);
 }
 
 void BusClient::NoteAlert(uint8_t id) {

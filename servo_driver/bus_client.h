@@ -61,8 +61,9 @@ class BusClient {
   int64_t TimeoutUs(size_t request_bytes, size_t reply_bytes, int replies) const;
   /// Wire time of `bytes` at the timing's baud (10 bits per byte), microseconds.
   int64_t WireUs(size_t bytes) const;
-  /// The bus clock when the last byte of the last Sync Write or request went out (its start
-  /// plus its wire time): when the servos received it. 0 before any.
+  /// The bus clock when the last byte of the last Sync Write or request went out: when the
+  /// servos received it. Estimated as its start (not before the previous request's end) plus
+  /// its wire time. 0 before any.
   int64_t last_request_end_us() const { return last_request_end_us_; }
 
   /// Set when a transaction found the port lost; cleared by ClearPortLost().
