@@ -88,6 +88,7 @@ endif()
 add_subdirectory(lcmtypes)
 add_subdirectory(bus)
 add_subdirectory(robot_model)
+add_subdirectory(servo_model)  # the XL430 model of the simulator and the emulator
 add_subdirectory(gait_controller)
 add_subdirectory(teleop)  # its command script parser is the controller's too
 if(HEXAPOD_BUILD_SIM)

@@ -97,7 +97,17 @@ RobotDescription ParseRobotDescription(std::string_view toml_text, std::string_v
   d.servo.no_load_speed_rad_s = r.Positive("servo.no_load_speed");
   d.servo.ticks_per_revolution = static_cast<int>(r.Int("servo.ticks_per_revolution", 1, 1000000));
   d.servo.mass_kg = r.Positive("servo.mass");
-  d.servo.position_gain_per_s = r.Positive("servo.position_gain");
+  auto gain = [&](const char* key) { return static_cast<int>(r.Int(key, 0, 16383)); };
+  d.servo.position_p_gain = gain("servo.position_p_gain");
+  d.servo.position_i_gain = gain("servo.position_i_gain");
+  d.servo.position_d_gain = gain("servo.position_d_gain");
+  d.servo.feedforward_1st_gain = gain("servo.feedforward_1st_gain");
+  d.servo.feedforward_2nd_gain = gain("servo.feedforward_2nd_gain");
+  d.servo.pwm_limit = static_cast<int>(r.Int("servo.pwm_limit", 0, 885));
+  d.servo.control_rate_hz = r.Positive("servo.control_rate");
+  if (d.servo.control_rate_hz > 1e6) r.Fail("servo.control_rate", "must be <= 1e6 Hz");
+  d.servo.backlash_rad = r.NonNegative("servo.backlash");
+  if (d.servo.backlash_rad > 0.1) r.Fail("servo.backlash", "must be <= 0.1 rad");
 
   d.ground_friction = r.NonNegative("ground.friction");
   d.ground_restitution = r.NonNegative("ground.restitution");

@@ -34,7 +34,12 @@ struct ServoDescription {
   double no_load_speed_rad_s = 0;
   int ticks_per_revolution = 0;
   double mass_kg = 0;
-  double position_gain_per_s = 0;  // simulated position loop: velocity = gain * error
+  // The position loop (servo_model/servo_model.h): control table units, as on the servo.
+  int position_p_gain = 0, position_i_gain = 0, position_d_gain = 0;
+  int feedforward_1st_gain = 0, feedforward_2nd_gain = 0;
+  int pwm_limit = 0;
+  double control_rate_hz = 0;  // the servo's own controller samples
+  double backlash_rad = 0;
 
   /// Smallest angle step the servo resolves, radians.
   double ResolutionRad() const;

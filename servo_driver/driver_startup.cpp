@@ -113,6 +113,24 @@ bool ServoDriver::StartUp(int64_t now_us) {
   }
   goal_ = start;
   WriteGoals(goal_);
+  // The position loop's gains of the robot description (RAM: a power cycle restores the
+  // factory's), so that the servos run the loop the simulator and the emulator model.
+  const ServoDescription& sd = robot_.servo;
+  auto two = [](std::initializer_list<int> values) {
+    dxl::Bytes b;
+    for (int v : values) {
+      const dxl::Bytes e = dxl::EncodeValue(v, 2);
+      b.insert(b.end(), e.begin(), e.end());
+    }
+    return b;
+  };
+  std::vector<dxl::SyncWriteEntry> pid, ff;
+  for (uint8_t id : ids) {
+    pid.push_back({id, two({sd.position_d_gain, sd.position_i_gain, sd.position_p_gain})});
+    ff.push_back({id, two({sd.feedforward_2nd_gain, sd.feedforward_1st_gain})});
+  }
+  client_.SyncWrite(xl::kPositionDGain.address, 6, pid);
+  client_.SyncWrite(xl::kFeedforward2ndGain.address, 4, ff);
   client_.SyncWrite(xl::kTorqueEnable.address, 1, SameValue(ids, 1, 1));
   const auto torque = client_.SyncRead(xl::kTorqueEnable.address, 1, ids);
   if (client_.port_lost()) return false;

@@ -260,10 +260,12 @@ void OdeModel::SetBodyFixed(bool fixed) {
   }
 }
 
-void OdeModel::SetMotor(int joint, double velocity_rad_s, double max_torque_nm) {
+void OdeModel::SetMotor(int joint, double velocity_rad_s, double max_torque_nm, double softness) {
   dJointID motor = impl_->motors.at(joint);
   dJointSetAMotorParam(motor, dParamVel, kMotorSign * velocity_rad_s);
   dJointSetAMotorParam(motor, dParamFMax, max_torque_nm);
+  // ODE solves J v = vel - CFM * torque: torque = (vel - v) / CFM.
+  dJointSetAMotorParam(motor, dParamCFM, softness > 0 ? softness : impl_->config.cfm);
   impl_->motor_limit_nm.at(joint) = max_torque_nm;
 }
 

@@ -85,9 +85,11 @@ class OdeModel {
   /// Fixes the body in space (ODE kinematic body) or releases it. For tests.
   void SetBodyFixed(bool fixed);
 
-  /// Sets joint j's velocity motor: target rate (rad/s) and the largest torque (N m) it may
-  /// use to reach it. Takes effect from the next Step.
-  void SetMotor(int joint, double velocity_rad_s, double max_torque_nm);
+  /// Sets joint j's velocity motor: target rate (rad/s), the largest torque (N m) it may
+  /// use to reach it, and its softness (rad/s per N m: the rate it loses per unit of torque,
+  /// a DC motor's torque-speed line, solved implicitly as the row's CFM; 0 = rigid). Takes
+  /// effect from the next Step.
+  void SetMotor(int joint, double velocity_rad_s, double max_torque_nm, double softness = 0);
 
   /// Advances the world by `dt` seconds: collision, one ODE step, contact feedback.
   void Step(double dt);

@@ -23,14 +23,17 @@ StartPose ParseStartPose(const std::string& name) {
 
 Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, StartPose start)
     : robot_(robot), config_(config), rng_(config.seed) {
-  for (int j = 0; j < 3; ++j) servo_[j] = ServoParams::FromDescription(robot, j);
+  for (int j = 0; j < 3; ++j) servo_[j] = servo_model::Params::FromDescription(robot, j);
   period_s_ = 1.0 / robot.gait.control_rate_hz;
   steps_per_period_ = PhysicsStepsPerControlPeriod(robot, config);
   gps_every_ticks_ =
       std::max(1, static_cast<int>(std::lround(robot.gait.control_rate_hz / config.gps_rate_hz)));
 
   start_q_ = UniformPose(start == StartPose::kHome ? robot.home_rad : robot.rest_rad);
-  for (int i = 0; i < kNumJoints; ++i) goal_[i] = ServoGoal(start_q_[i], servo_[i % 3], nullptr);
+  for (int i = 0; i < kNumJoints; ++i) {
+    goal_[i] = servo_model::Goal(start_q_[i], servo_[i % 3], nullptr);
+    servo_state_[i] = servo_model::AtRest(start_q_[i]);
+  }
 
   Pose body;
   body.position = Eigen::Vector3d(0, 0, StandingHeight(robot, start_q_));
@@ -64,7 +67,7 @@ CommandResult Simulator::ApplyCommand(const JointCommand& cmd) {
   int clamped = 0;
   for (int i = 0; i < kNumJoints; ++i) {
     bool c = false;
-    goal_[i] = ServoGoal(cmd.position[i], servo_[i % 3], &c);
+    goal_[i] = servo_model::Goal(cmd.position[i], servo_[i % 3], &c);
     clamped += c ? 1 : 0;
   }
   torque_enable_ = cmd.torque_enable;
@@ -80,16 +83,25 @@ void Simulator::FailLeg(int leg) { leg_failed_.at(leg) = true; }
 
 void Simulator::PhysicsStep() {
   OdeModel& m = *model_;
+  const double dt = physics_step_s();
   for (int i = 0; i < kNumJoints; ++i) {
-    const ServoParams& s = servo_[i % 3];
+    const servo_model::Params& s = servo_[i % 3];
+    servo_model::State& state = servo_state_[i];
+    const double angle = m.JointAngle(i);
     if (torque_enable_ && !leg_failed_[i / kJointsPerLeg]) {
-      m.SetMotor(i, ServoVelocity(goal_[i], m.JointAngle(i), s, physics_step_s()),
-                 s.stall_torque_nm);
+      // The servo's position loop runs the step from the hinge's angle (the load the motor
+      // held last step moves it between its samples); its mean duty then drives the hinge
+      // through the motor's torque-speed line, which ODE solves with this step's load.
+      state.output_rad = angle;
+      servo_model::Step(s, goal_[i], -m.JointTorque(i), dt, &state);
+      m.SetMotor(i, servo_model::NoLoadSpeed(s, state.mean_duty), s.stall_torque_nm,
+                 servo_model::Softness(s));
     } else {
+      state = servo_model::AtRest(angle);
       m.SetMotor(i, 0.0, config_.torque_off_friction_nm);
     }
   }
-  m.Step(physics_step_s());
+  m.Step(dt);
   ++stats_.physics_steps;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const bool down = m.Foot(leg).in_contact;
@@ -156,10 +168,14 @@ void Simulator::Observe(const Eigen::Vector3d& mean_accel_world) {
 
   // Servos: encoder ticks, as the real servo reports them.
   for (int i = 0; i < kNumJoints; ++i) {
-    const double res = servo_[i % 3].resolution_rad;
-    o.joints.position[i] = QuantiseToTicks(noisy(config_.joint_position, m.JointAngle(i)), res);
+    const servo_model::Params& s = servo_[i % 3];
+    o.joints.position[i] = servo_model::QuantiseToTicks(
+        noisy(config_.joint_position, m.JointAngle(i)), s.ResolutionRad());
     o.joints.velocity[i] = noisy(config_.joint_velocity, m.JointRate(i));
-    o.joints.effort[i] = noisy(config_.joint_effort, m.JointTorque(i));
+    // Effort as the servo reports it: Present Load, 0.1 % of the stall torque.
+    o.joints.effort[i] =
+        noisy(config_.joint_effort,
+              servo_model::LoadToNm(s, servo_model::PresentLoad(s, m.JointTorque(i))));
   }
 
   // IMU at the body centre.

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "robot_model/description.h"
-#include "sim_ode/servo.h"
+#include "servo_model/servo_model.h"
 #include "sim_ode/sim_config.h"
 #include "sim_ode/sim_model.h"
 
@@ -149,7 +149,8 @@ class Simulator {
 
   RobotDescription robot_;
   SimConfig config_;
-  std::array<ServoParams, 3> servo_{};
+  std::array<servo_model::Params, 3> servo_{};
+  std::array<servo_model::State, kNumJoints> servo_state_{};
   double period_s_ = 0;
   int steps_per_period_ = 1;
   int gps_every_ticks_ = 1;

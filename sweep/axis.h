@@ -3,7 +3,7 @@
 // Sweep axes: one setting and the values it takes, from `--axis key=v1,v2,...` or an axis file.
 //
 // A key names a setting the way the config files do, `section.key`: the robot description's
-// keys as they are ("gait.stride", "servo.position_gain"), the simulator's under "sim."
+// keys as they are ("gait.stride", "servo.position_p_gain"), the simulator's under "sim."
 // ("sim.physics.rate", "sim.seed"), and the controller's own settings, which have no file,
 // under "controller." (sweep/settings.h). A value is kept as a TOML literal: 0.02, 10, true,
 // "pair"; on the command line a bare word that is no number or boolean is a string.

@@ -468,7 +468,7 @@ TEST(GaitCoreTest, FootHeightsAreFigureFour) {
 
 // --- Touch-down confirmation (the pair that landed is on the ground before the next
 // pair lifts). The "servo" here is a first-order lag of time constant tau behind the command,
-// sampled once per tick, as the simulator's XL430 model does with tau = 1 / position_gain.
+// sampled once per tick, roughly what the XL430 model (servo_model/) does unloaded.
 LegJointArray Lagged(const LegJointArray& measured, const LegJointArray& commanded, double alpha) {
   LegJointArray out;
   for (int i = 0; i < kNumLegs; ++i) out[i] = measured[i] + alpha * (commanded[i] - measured[i]);

@@ -53,6 +53,21 @@ TEST(DescriptionTest, ShippedFileLoads) {
   EXPECT_NEAR(d.MaxJointStepRad(), 5.969 / 50.0, 1e-12);
 }
 
+TEST(DescriptionTest, ServoSectionHoldsTheXl430sControlTableValues) {
+  const RobotDescription d = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  EXPECT_EQ(d.servo.position_p_gain, 1600);  // 2.5 x the factory 640 (tigerbug.toml)
+  EXPECT_EQ(d.servo.position_i_gain, 0);
+  EXPECT_EQ(d.servo.position_d_gain, 4000);
+  EXPECT_EQ(d.servo.pwm_limit, 885);
+  EXPECT_GT(d.servo.control_rate_hz, 1000.0);
+  EXPECT_THAT(ErrorOf(WithLine(ShippedText(), "pwm_limit", "pwm_limit = 886")),
+              ::testing::HasSubstr("servo.pwm_limit"));
+  EXPECT_THAT(ErrorOf(WithLine(ShippedText(), "position_p_gain", "position_p_gain = -1")),
+              ::testing::HasSubstr("servo.position_p_gain"));
+  EXPECT_THAT(ErrorOf(WithLine(ShippedText(), "backlash", "backlash = 1.0")),
+              ::testing::HasSubstr("servo.backlash"));
+}
+
 TEST(DescriptionTest, NegativeLengthNamesKeyAndValue) {
   std::string err = ErrorOf(WithLine(ShippedText(), "L3", "L3 = -0.045"));
   EXPECT_THAT(err, ::testing::HasSubstr("test.toml"));

@@ -15,7 +15,6 @@ namespace err = dxl::error;
 namespace ins = dxl::instruction;
 
 constexpr double kTicksPerRad = xl::kTicksPerRevolution / (2.0 * std::numbers::pi);
-constexpr int64_t kStepUs = 1000;  // integration step of the dynamics
 
 [[noreturn]] void Demand(const char* what) {
   std::fprintf(stderr, "servo_driver/emulator: broken invariant: %s\n", what);
@@ -40,7 +39,7 @@ bool Overlaps(uint16_t address, size_t length, const xl::Field& f) {
 EmulatedServo::EmulatedServo(uint8_t id, const ServoModel& model, int initial_ticks, int64_t now_us)
     : id_(id),
       model_(model),
-      position_ticks_(initial_ticks),
+      state_(servo_model::AtRest(initial_ticks / kTicksPerRad)),
       now_us_(now_us),
       last_instruction_us_(now_us) {
   Set(xl::kModelNumber, xl::kModelNumberXl430W250);
@@ -52,6 +51,7 @@ EmulatedServo::EmulatedServo(uint8_t id, const ServoModel& model, int initial_ti
   Set(xl::kTemperatureLimit, 72);
   Set(xl::kMaxVoltageLimit, 140);
   Set(xl::kMinVoltageLimit, 60);
+  Set(xl::kPwmLimit, model.servo.pwm_limit);
   Set(xl::kVelocityLimit, 265);
   Set(xl::kMaxPositionLimit, xl::kMaxGoalTicks);
   Set(xl::kMinPositionLimit, 0);
@@ -62,8 +62,11 @@ EmulatedServo::EmulatedServo(uint8_t id, const ServoModel& model, int initial_ti
 void EmulatedServo::ResetRam() {
   std::fill(table_.begin() + xl::kEepromEnd, table_.end(), 0);
   Set(xl::kStatusReturnLevel, 2);
-  Set(xl::kGoalPosition, std::lround(position_ticks_));
-  velocity_ticks_s_ = 0;
+  Set(xl::kPositionDGain, xl::kFactoryPositionDGain);
+  Set(xl::kPositionIGain, xl::kFactoryPositionIGain);
+  Set(xl::kPositionPGain, xl::kFactoryPositionPGain);
+  state_ = servo_model::AtRest(state_.output_rad);
+  Set(xl::kGoalPosition, std::lround(position_ticks()));
   UpdatePresentFields();
 }
 
@@ -94,6 +97,8 @@ void EmulatedServo::InjectHardwareError(uint8_t bits) {
 
 void EmulatedServo::NoteInstruction(int64_t now_us) { last_instruction_us_ = now_us; }
 
+double EmulatedServo::position_ticks() const { return state_.output_rad * kTicksPerRad; }
+
 void EmulatedServo::Advance(int64_t now_us) {
   if (now_us <= now_us_) return;
   const bool torque = Get(xl::kTorqueEnable) == 1;
@@ -102,39 +107,34 @@ void EmulatedServo::Advance(int64_t now_us) {
   if (torque && watchdog > 0 &&
       now_us - last_instruction_us_ > static_cast<int64_t>(watchdog) * 20000) {
     Set(xl::kBusWatchdog, -1);
-    Set(xl::kGoalPosition, std::lround(position_ticks_));
+    Set(xl::kGoalPosition, std::lround(position_ticks()));
   }
-  const double vmax = model_.max_speed_rad_s * kTicksPerRad;
-  while (now_us_ < now_us) {
-    const int64_t step = std::min(kStepUs, now_us - now_us_);
-    const double dt = step * 1e-6;
-    if (torque) {
-      const double error = static_cast<double>(Get(xl::kGoalPosition)) - position_ticks_;
-      velocity_ticks_s_ = std::clamp(model_.position_gain_per_s * error, -vmax, vmax);
-      // Never overshoot within a step.
-      double move = velocity_ticks_s_ * dt;
-      if (std::abs(move) > std::abs(error)) move = error;
-      position_ticks_ += move;
-    } else {
-      velocity_ticks_s_ = 0;  // limp: no gravity or load in this model
-    }
-    now_us_ += step;
+  if (torque) {
+    // The loop runs with the gains in the control table (the driver writes them).
+    servo_model::Params p = model_.servo;
+    p.d_gain = static_cast<int>(Get(xl::kPositionDGain));
+    p.i_gain = static_cast<int>(Get(xl::kPositionIGain));
+    p.p_gain = static_cast<int>(Get(xl::kPositionPGain));
+    p.ff2_gain = static_cast<int>(Get(xl::kFeedforward2ndGain));
+    p.ff1_gain = static_cast<int>(Get(xl::kFeedforward1stGain));
+    p.pwm_limit =
+        static_cast<int>(std::min<int64_t>(Get(xl::kPwmLimit), servo_model::kPwmFullScale));
+    const double goal_rad = static_cast<double>(Get(xl::kGoalPosition)) / kTicksPerRad;
+    servo_model::Step(p, goal_rad, load_nm_, (now_us - now_us_) * 1e-6, &state_);
+  } else {
+    state_ = servo_model::AtRest(state_.output_rad);  // limp: no gravity moves it here
   }
+  now_us_ = now_us;
   UpdatePresentFields();
 }
 
 void EmulatedServo::UpdatePresentFields() {
-  const double vmax = model_.max_speed_rad_s * kTicksPerRad;
-  const bool torque = Get(xl::kTorqueEnable) == 1;
-  const double error = torque ? static_cast<double>(Get(xl::kGoalPosition)) - position_ticks_ : 0.0;
-  // Load: the position loop's demand as a fraction of what saturates the speed (a stand-in
-  // for the servo's current-based estimate), 0.1 % units.
-  const double load = std::clamp(model_.position_gain_per_s * error / vmax, -1.0, 1.0);
-  Set(xl::kPresentLoad, std::lround(load * 1000));
-  Set(xl::kPresentVelocity,
-      std::lround(velocity_ticks_s_ / kTicksPerRad / xl::kVelocityUnitRadPerS));
-  Set(xl::kPresentPosition, std::lround(position_ticks_));
-  Set(xl::kMoving, std::abs(velocity_ticks_s_) > 1.0 ? 1 : 0);
+  const servo_model::Params& p = model_.servo;
+  Set(xl::kPresentLoad, servo_model::PresentLoad(p, state_.torque_nm));
+  Set(xl::kPresentPwm, std::lround(state_.pwm));
+  Set(xl::kPresentVelocity, std::lround(state_.velocity_rad_s / xl::kVelocityUnitRadPerS));
+  Set(xl::kPresentPosition, std::lround(position_ticks()));
+  Set(xl::kMoving, std::abs(state_.velocity_rad_s * kTicksPerRad) > 1.0 ? 1 : 0);
   Set(xl::kRealtimeTick, (now_us_ / 1000) % 32768);
   Set(xl::kPresentInputVoltage, std::lround(model_.voltage_v / xl::kVoltageUnitV));
   Set(xl::kPresentTemperature, std::lround(model_.temperature_c));
@@ -224,7 +224,21 @@ Faults* EmulatedServos::FaultsOf(uint8_t id) {
   return i < 0 ? nullptr : &faults_[i];
 }
 
+void EmulatedServos::ApplyLoad() {
+  if (!load_) return;
+  std::array<double, kNumJoints> ticks{};
+  std::array<EmulatedServo*, kNumJoints> servo{};
+  for (int j = 0; j < kNumJoints; ++j) {
+    servo[j] = Servo(load_->calibration().joints[j].id);
+    if (!servo[j]) return;  // not the robot's 18: no load
+    ticks[j] = servo[j]->position_ticks();
+  }
+  const std::array<double, kNumJoints> tau = load_->ServoTorques(ticks);
+  for (int j = 0; j < kNumJoints; ++j) servo[j]->SetLoad(tau[j]);
+}
+
 void EmulatedServos::Advance(int64_t now_us) {
+  ApplyLoad();
   for (auto& s : servos_) s.Advance(now_us);
 }
 
@@ -375,6 +389,7 @@ std::string EmulatedServos::DumpJson() const {
                       {"goal_position", s.Get(xl430::kGoalPosition)},
                       {"present_position", s.Get(xl430::kPresentPosition)},
                       {"position_ticks", s.position_ticks()},
+                      {"present_load", s.Get(xl430::kPresentLoad)},
                       {"hardware_error", s.Get(xl430::kHardwareErrorStatus)},
                       {"bus_watchdog", s.Get(xl430::kBusWatchdog)},
                       {"return_delay", s.Get(xl430::kReturnDelayTime)},

@@ -1,8 +1,8 @@
 #pragma once
 
 // A fake DYNAMIXEL bus: N XL430-W250 servos answering Protocol 2.0 instruction packets
-// from their control table, with first-order position dynamics limited by the servo's
-// speed, the bus watchdog, and error injection. Pure: bytes in, bytes out, time passed in
+// from their control table, each moved by the XL430 model of servo_model/ (the simulator's
+// too), the bus watchdog, and error injection. Pure: bytes in, bytes out, time passed in
 // (microseconds on any monotonic clock). The pty shell (pty_emulator.h) puts it on a tty.
 //
 // What is emulated (addresses of control_table.h): Ping (also broadcast), Read, Write,
@@ -18,20 +18,22 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "servo_driver/control_table.h"
+#include "servo_driver/emulator/static_load.h"
 #include "servo_driver/protocol.h"
+#include "servo_model/servo_model.h"
 
 namespace hexapod::servo::emu {
 
 /// Constant parameters of every emulated servo.
 struct ServoModel {
-  double max_speed_rad_s = 5.969;     // no-load speed (XL430-W250 at 11.1 V: 57 rev/min)
-  double position_gain_per_s = 20.0;  // velocity = gain * position error, then speed-limited
-  int initial_ticks = 2048;           // present position at power-up
+  servo_model::Params servo;  // the position loop and motor (angles: servo shaft radians)
+  int initial_ticks = 2048;   // present position at power-up
   double voltage_v = 11.1;
   double temperature_c = 35.0;
   uint8_t firmware_version = 46;
@@ -66,7 +68,9 @@ class EmulatedServo {
   /// Sets Hardware Error Status bits; bits in the Shutdown mask cut the torque.
   void InjectHardwareError(uint8_t bits);
 
-  double position_ticks() const { return position_ticks_; }
+  double position_ticks() const;
+  /// The external torque on the horn from now on (N m, + turns towards more ticks).
+  void SetLoad(double load_nm) { load_nm_ = load_nm; }
 
  private:
   void ResetRam();
@@ -75,8 +79,8 @@ class EmulatedServo {
   uint8_t id_;
   ServoModel model_;
   std::array<uint8_t, xl430::kTableSize> table_{};
-  double position_ticks_;
-  double velocity_ticks_s_ = 0;
+  servo_model::State state_;
+  double load_nm_ = 0;
   int64_t now_us_;
   int64_t last_instruction_us_;
   int64_t boot_until_us_ = 0;
@@ -100,6 +104,9 @@ class EmulatedServos {
   dxl::Bytes Receive(std::span<const uint8_t> bytes, int64_t now_us);
   /// Advances every servo to `now_us` (call now and then when no bytes arrive).
   void Advance(int64_t now_us);
+  /// From now on every Advance first loads each servo with `load`'s torque at the present
+  /// positions (null: no load, the default).
+  void SetLoadModel(std::shared_ptr<const StaticLoad> load) { load_ = std::move(load); }
   /// Forgets half-received bytes (a new pty: the line was cut).
   void ResetLine() { parser_.Reset(); }
 
@@ -125,8 +132,11 @@ class EmulatedServos {
   int IndexOf(uint8_t id) const;
   bool Hears(size_t index, int64_t now_us) const;
 
+  void ApplyLoad();
+
   std::vector<EmulatedServo> servos_;
   std::vector<Faults> faults_;
+  std::shared_ptr<const StaticLoad> load_;
   dxl::StreamParser parser_;
   dxl::Bytes garbage_;
   int64_t packets_ = 0;

@@ -47,12 +47,12 @@ int Main(int argc, char** argv) {
   CLI::App app{
       "hexapod-servo-emu: emulated DYNAMIXEL XL430-W250 servos on a pseudo-terminal.\n"
       "Answers Ping, Read, Write, Sync Read, Sync Write, Bulk Read and Reboot from each servo's\n"
-      "control table, moves each servo towards its goal (first order, speed-limited), trips\n"
+      "control table, moves each servo towards its goal (the XL430 model of servo_model/), trips\n"
       "the Bus Watchdog, and injects faults (flags below, or commands on --control: silent ID,\n"
       "answer ID, mute LEG, unmute LEG, bad-crc ID [N], short ID [N], hw-error ID BITS,\n"
       "garbage HEX..., unplug, replug, dump PATH). Prints 'slave PATH' on stdout once the pty\n"
       "is open."};
-  std::string link, control, state_file, ids_text = "1-18", config;
+  std::string link, control, state_file, ids_text = "1-18", config, calibration, load = "static";
   int start_ticks = 2048, spread = 0;
   double duration_s = 0;
   std::vector<int> silent, bad_crc;
@@ -62,8 +62,16 @@ int Main(int argc, char** argv) {
   app.add_option("--state-file", state_file, "write every servo's state as JSON here every 0.1 s");
   app.add_option("--ids", ids_text, "servo ids, e.g. 1-18 or 1,2,7-9")->capture_default_str();
   app.add_option("--config", config,
-                 "robot description TOML for the servo speed and position gain (default: "
+                 "robot description TOML: its [servo] section sets the servo model (default: "
                  "$HEXAPOD_CONFIG or config/tigerbug.toml)");
+  app.add_option("--calibration", calibration,
+                 "servo calibration TOML: which servo drives which joint, for --load static "
+                 "(default: $HEXAPOD_SERVO_CALIBRATION or the shipped calibration.toml)");
+  app.add_option("--load", load,
+                 "the torque on the servos: 'static' = the robot's weight on the feet that are "
+                 "down at the present positions (static_load.h), 'none' = unloaded")
+      ->check(CLI::IsMember({"static", "none"}))
+      ->capture_default_str();
   app.add_option("--start-ticks", start_ticks, "present position of every servo at power-up")
       ->capture_default_str()
       ->check(hexapod::bus::FiniteRange(0, 4095));
@@ -84,8 +92,7 @@ int Main(int argc, char** argv) {
   const RobotDescription robot =
       LoadRobotDescription(config.empty() ? DefaultConfigPath() : config);
   ServoModel model;
-  model.max_speed_rad_s = robot.servo.no_load_speed_rad_s;
-  model.position_gain_per_s = robot.servo.position_gain_per_s;
+  model.servo = servo_model::Params::FromDescription(robot, 0);
   model.initial_ticks = start_ticks;
   const std::vector<uint8_t> ids = ParseIds(ids_text);
   std::vector<int> initial;
@@ -93,6 +100,11 @@ int Main(int argc, char** argv) {
     initial.push_back(std::clamp(start_ticks + spread * ((id % 5) - 2), 0, 4095));
   }
   EmulatedServos bus(ids, model, MonotonicUs(), initial);
+  if (load == "static") {
+    const Calibration cal =
+        LoadCalibration(calibration.empty() ? DefaultCalibrationPath() : calibration, robot);
+    bus.SetLoadModel(std::make_shared<const StaticLoad>(robot, cal));
+  }
   for (int id : silent) {
     if (Faults* f = bus.FaultsOf(static_cast<uint8_t>(id))) f->silent = true;
   }

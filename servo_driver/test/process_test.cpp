@@ -92,8 +92,9 @@ class ProcessTest : public ::testing::Test {
 };
 
 TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
+  // Unloaded (a robot on the bench): the servos then reach their goals to the tick.
   ChildProcess emu({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--control", Path("ctl"),
-                    "--state-file", Path("state.json"), "--spread", "30"});
+                    "--state-file", Path("state.json"), "--spread", "30", "--load", "none"});
   ASSERT_TRUE(emu.started());
   for (int i = 0; i < 200 && !std::filesystem::exists(Path("bus")); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -55,7 +55,8 @@ TEST(SimulatorTest, StartsStandingInTheHomePose) {
 }
 
 TEST(SimulatorTest, StandsStillForTenSeconds) {
-  // Standing 10 s of sim time keeps the body height within 1 mm and does not slide.
+  // Standing 10 s of sim time keeps the body height within 2 mm (it settles as the
+  // servos give under the weight: their finite position gain) and does not slide.
   // No command at all: the servos hold the start pose.
   Simulator sim(Robot(), Config());
   const Observation start = sim.observation();
@@ -71,7 +72,7 @@ TEST(SimulatorTest, StandsStillForTenSeconds) {
     for (int leg = 0; leg < kNumLegs; ++leg)
       ASSERT_TRUE(o.truth.foot_contact[leg]) << "leg " << leg + 1;
   }
-  EXPECT_LT(worst_height, 1e-3);
+  EXPECT_LT(worst_height, 2e-3);
   EXPECT_LT(worst_slip, 1e-4);  // "does not slide": well under a tenth of a millimetre
   EXPECT_LT(worst_drift, 1e-4);
   EXPECT_NEAR(sim.time_s(), 10.0, 1e-9);
@@ -139,7 +140,8 @@ TEST(SimulatorTest, GoalsAreWholeEncoderTicks) {
   sim.ApplyCommand(cmd);
   const double res = Robot().servo.ResolutionRad();
   for (double g : sim.goals()) EXPECT_NEAR(std::remainder(g, res), 0.0, 1e-12);
-  EXPECT_NEAR(sim.goals()[1], QuantiseToTicks(Robot().home_rad[1], res), 1e-12);  // rounded away
+  EXPECT_NEAR(sim.goals()[1], servo_model::QuantiseToTicks(Robot().home_rad[1], res),
+              1e-12);  // rounded away
 }
 
 TEST(SimulatorTest, ServosRespectTheSpeedLimit) {
@@ -161,8 +163,36 @@ TEST(SimulatorTest, ServosRespectTheSpeedLimit) {
   EXPECT_LE(fastest, Robot().servo.no_load_speed_rad_s * 1.02);
   EXPECT_GT(fastest, Robot().servo.no_load_speed_rad_s * 0.9);  // and they do run at it
   for (int64_t k = 0; k < Ticks(sim, 1.0); ++k) sim.StepPeriod();
+  // At the goal, less the sag the leg's own weight (under 0.07 N m) gives at the servo's
+  // finite position gain: 885 / (1.4 N m * 1600 / 128) = 51 pulses = 0.08 rad per N m.
   for (int i = 0; i < kNumJoints; ++i)
-    EXPECT_NEAR(sim.observation().joints.position[i], sim.goals()[i], 5e-3);
+    EXPECT_NEAR(sim.observation().joints.position[i], sim.goals()[i], 0.015);
+}
+
+TEST(SimulatorTest, HipStepIsTheServoModelsStep) {
+  // The hips turn about the vertical: held in the air they carry no load, and the simulated
+  // servo answers a step as servo_model::Step does unloaded (the emulator's servos), but for
+  // the lag of the leg's inertia.
+  Simulator sim(Robot(), Config());
+  sim.model().SetBodyFixed(true);
+  Pose up = sim.model().BodyPose();
+  up.position.z() += 0.2;
+  sim.model().Teleport(up, sim.start_pose());
+  JointCommand cmd;
+  cmd.position = sim.start_pose();
+  cmd.position[JointIndex(0, 0)] = 0.4;
+  sim.ApplyCommand(cmd);
+  const servo_model::Params p = servo_model::Params::FromDescription(Robot(), 0);
+  servo_model::State alone = servo_model::AtRest(sim.start_pose()[JointIndex(0, 0)]);
+  double largest = 0;
+  for (int64_t k = 0; k < Ticks(sim, 0.5); ++k) {
+    sim.StepPeriod();
+    servo_model::Step(p, sim.goals()[JointIndex(0, 0)], 0.0, sim.period_s(), &alone);
+    largest = std::max(
+        largest, std::abs(sim.observation().joints.position[JointIndex(0, 0)] - alone.output_rad));
+  }
+  EXPECT_LT(largest, 0.03);  // 0.4 rad step at 5.97 rad/s; the leg's inertia lags it ~10 ms
+  EXPECT_NEAR(sim.observation().joints.position[JointIndex(0, 0)], alone.output_rad, 0.003);
 }
 
 TEST(SimulatorTest, ServosGoLimpWithTorqueOff) {
@@ -176,12 +206,14 @@ TEST(SimulatorTest, ServosGoLimpWithTorqueOff) {
   sim.ApplyCommand(cmd);
   for (int64_t k = 0; k < Ticks(sim, 3.0); ++k) sim.StepPeriod();
   EXPECT_LT(sim.observation().truth.body.position.z(), h0 - 0.04);
-  // Torque back on: it stands up again.
+  // Torque back on: it stands up again, lower than the rigid legs would (14 mm): the feet
+  // spread on the floor while it lay there, and friction now holds them against the servos'
+  // finite stiffness.
   cmd.torque_enable = true;
   sim.ApplyCommand(cmd);
   for (int64_t k = 0; k < Ticks(sim, 3.0); ++k) sim.StepPeriod();
   EXPECT_NEAR(sim.observation().truth.body.position.z(), StandingHeight(Robot(), cmd.position),
-              3e-3);
+              0.02);
 }
 
 TEST(SimulatorTest, ServosRespectTheTorqueLimit) {
@@ -197,8 +229,9 @@ TEST(SimulatorTest, ServosRespectTheTorqueLimit) {
     for (double e : sim.observation().joints.effort) largest = std::max(largest, std::abs(e));
   }
   EXPECT_LE(largest, Robot().servo.stall_torque_nm * 1.001);
-  // Saturated steps are the ones solved again with the limits (sim_model.cpp, servo rows).
-  EXPECT_GT(sim.model().ResolvedSteps(), 0);
+  EXPECT_GT(largest, Robot().servo.stall_torque_nm * 0.5);  // they press hard
+  // (The motor's torque-speed line itself tops out at the stall torque, so the unbounded
+  // solve of sim_model.cpp rarely needs redoing with the limits now.)
 }
 
 TEST(SimulatorTest, EffortBalancesTheFootForceAndTheLinkWeights) {
@@ -395,6 +428,7 @@ TEST_P(BodyManipulationTest, FeetStayPlantedAndTheBodyMovesAsCommanded) {
   // ball feet on top: the IK keeps the foot *centres* fixed, but a body rotation by theta
   // turns every tibia by theta, and a foot of radius r that does not slide rolls its centre
   // r * theta along the ground (4 mm for 0.2 rad and the 20 mm foot); the body goes with it.
+  // Heights get 1 mm more: the servos' sag under the weight changes with the legs' pose.
   const Pose body1 = sim.observation().truth.body;
   const Eigen::Vector3d dp = body0.orientation.conjugate() * (body1.position - body0.position);
   const Eigen::Matrix3d dr = (body0.orientation.conjugate() * body1.orientation).toRotationMatrix();
@@ -403,7 +437,7 @@ TEST_P(BodyManipulationTest, FeetStayPlantedAndTheBodyMovesAsCommanded) {
   const double rolling = Robot().foot_radius_m * move.rpy.head<2>().norm();
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(dp[i], move.translation[i],
-                std::max(1e-3, 0.1 * std::abs(move.translation[i])) + (i < 2 ? rolling : 0.0))
+                std::max(1e-3, 0.1 * std::abs(move.translation[i])) + (i < 2 ? rolling : 1e-3))
         << move.name << " translation " << i;
     EXPECT_NEAR(rpy[i], move.rpy[i], std::max(0.01, 0.1 * std::abs(move.rpy[i])))
         << move.name << " rotation " << i;

@@ -99,14 +99,14 @@ TEST(SettingsTest, EachKeyGoesWhereItsNameSays) {
                                                {"gait.foot_height", "0.0125"},
                                                {"gait.name", "\"tripod\""},
                                                {"sim.physics.rate", "250"},
-                                               {"servo.position_gain", "30"},
+                                               {"servo.position_p_gain", "800"},
                                                {"controller.touchdown_timeout", "0"},
                                                {"controller.recentre", "false"},
                                                {"controller.ik_mode", "\"open\""}});
   EXPECT_EQ(c.robot.gait.stride_m, 0.03);
   EXPECT_EQ(c.robot.gait.foot_height_m, 0.0125);
   EXPECT_EQ(c.robot.gait.name, "tripod");
-  EXPECT_EQ(c.robot.servo.position_gain_per_s, 30.0);
+  EXPECT_EQ(c.robot.servo.position_p_gain, 800);
   EXPECT_EQ(c.sim.physics_rate_hz, 250.0);
   EXPECT_EQ(c.controller.core.gait.stride_m, 0.03);  // the controller is built from the robot
   EXPECT_EQ(c.controller.core.touchdown_timeout_ticks, 0);

@@ -76,11 +76,37 @@ TEST_F(EmulatedServosTest, GoalPositionIsTrackedAtMostAtTheServoSpeed) {
   // Moving at full speed: Present Velocity ~ 5.969 rad/s in 0.229 rev/min units (~249).
   auto v = Send(dxl::Read(3, xl::kPresentVelocity.address, 4), 1000);
   EXPECT_NEAR(dxl::DecodeValue(v[0].Data(), 0, 4, true), 5.969 / xl::kVelocityUnitRadPerS, 2);
-  // Long after: at the goal, first-order approach.
+  // Long after: at the goal.
   auto done = Send(dxl::Read(3, xl::kPresentPosition.address, 4), 3000000);
   EXPECT_EQ(dxl::DecodeValue(done[0].Data(), 0, 4, true), 3048);
   // Others did not move (torque off).
   EXPECT_EQ(bus_.Servo(4)->Get(xl::kPresentPosition), 2048);
+}
+
+TEST_F(EmulatedServosTest, StepResponseIsTheServoModels) {
+  // The emulated servo is servo_model::Step on its own control table: the same step gives
+  // the same trajectory, packet by packet; Present Load, Velocity and PWM are the model's.
+  const servo_model::Params p;
+  servo_model::State alone = servo_model::AtRest(2048 / p.TicksPerRad());
+  ASSERT_EQ(WriteError(3, xl::kGoalPosition, 2348), 0);
+  ASSERT_EQ(WriteError(3, xl::kTorqueEnable, 1), 0);
+  for (int k = 0; k < 200; ++k) {
+    auto r = Send(dxl::Read(3, xl::kPresentPwm.address, 12), 1000);
+    ASSERT_EQ(r.size(), 1u);
+    servo_model::Step(p, 2348 / p.TicksPerRad(), 0.0, 1e-3, &alone);
+    EXPECT_EQ(dxl::DecodeValue(r[0].Data(), 8, 4, true),
+              std::lround(alone.output_rad * p.TicksPerRad()));
+    EXPECT_EQ(dxl::DecodeValue(r[0].Data(), 0, 2, true), std::lround(alone.pwm));
+    EXPECT_EQ(dxl::DecodeValue(r[0].Data(), 2, 2, true),
+              servo_model::PresentLoad(p, alone.torque_nm));
+    EXPECT_EQ(dxl::DecodeValue(r[0].Data(), 4, 4, true),
+              std::lround(alone.velocity_rad_s / xl::kVelocityUnitRadPerS));
+  }
+  // Under a load: the finite position gain's compliance, and Present Load reports it.
+  bus_.Servo(3)->SetLoad(-0.7);
+  auto r = Send(dxl::Read(3, xl::kPresentLoad.address, 2), 2000000);
+  EXPECT_EQ(dxl::DecodeValue(r[0].Data(), 0, 2, true), 500);  // half the stall torque
+  EXPECT_NEAR(bus_.Servo(3)->position_ticks(), 2348 - 885 * 0.5 / 5.0, 1.0);
 }
 
 TEST_F(EmulatedServosTest, SyncWriteAndSyncRead) {
