@@ -60,6 +60,9 @@ for name in "${names[@]}"; do
     "$build/bin/hexapod-sim" --lockstep --quiet --start home --duration "$duration"
   fi
   wait "$driver"
+  # Lockstep: the controller's answer to the simulator's last state. The teleop has ended,
+  # so the controller first waits for it (GaitShell::kTeleopWaitUs, 50 ms), then answers.
+  [ "$name" = wall_clock ] || sleep 0.3
   kill -TERM "$gait"
   wait "$gait"
   kill -INT "$rec"

@@ -130,10 +130,8 @@ TEST(PlotTimeTest, StrayReferenceMessagesDoNotBendTheClock) {
 TEST(PlotTimeTest, GoldenWalkStraightSpansItsTicks) {
   const std::string log = std::string(HEXAPOD_SOURCE_DIR) + "/tests/data/walk_straight.lcmlog";
   const PlotData d = ExtractPlotData(log, TimeBase::kUtime);
-  // As recorded by logger/record_golden.sh: commands of ticks 0..144 (the controller's
-  // answer to the simulator's last state is not in the log), status and truth to 2.9 s.
-  ASSERT_EQ(d.joint_cmd.size(), 145u);
-  EXPECT_NEAR(d.joint_cmd.back().t_s, 2.88, 1e-9);
+  ASSERT_EQ(d.joint_cmd.size(), 146u);
+  EXPECT_NEAR(d.joint_cmd.back().t_s, 2.9, 1e-9);
   EXPECT_NEAR(d.foot_height.back().t_s, 2.9, 1e-9);
   EXPECT_NEAR(d.body_pose.back().t_s, 2.9, 1e-9);
   // The command line's default is this axis too (not the 0.85 s of log time).
@@ -144,7 +142,7 @@ TEST(PlotTimeTest, GoldenWalkStraightSpansItsTicks) {
   std::ifstream cmd(dir.File("joint_cmd.dat"));
   std::string line, last;
   while (std::getline(cmd, line)) last = line;
-  EXPECT_EQ(last.substr(0, last.find(' ')), "2.880000");
+  EXPECT_EQ(last.substr(0, last.find(' ')), "2.900000");
 }
 
 }  // namespace
