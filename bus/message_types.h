@@ -15,6 +15,7 @@
 #include "hexapod/sim_status_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
+#include "hexapod/twin_divergence_t.hpp"
 
 namespace hexapod::bus {
 
@@ -32,7 +33,8 @@ bool ForEachMessageType(F&& f) {
          f.template operator()<gps_t>(channels::kGps) ||
          f.template operator()<sim_truth_t>(channels::kSimTruth) ||
          f.template operator()<servo_status_t>(channels::kServoStatus) ||
-         f.template operator()<sim_status_t>(channels::kSimStatus);
+         f.template operator()<sim_status_t>(channels::kSimStatus) ||
+         f.template operator()<twin_divergence_t>(channels::kTwinDivergence);
 }
 
 }  // namespace hexapod::bus

@@ -25,11 +25,11 @@ if(HEXAPOD_BUILD_TESTS)
 endif()
 
 # Twin mode: divergence between the simulated and the hardware joint states.
-add_library(hexapod_twin_compare STATIC twin_compare.cpp)
+add_library(hexapod_twin_compare STATIC twin_compare.cpp twin_compare_lcm.cpp)
 target_include_directories(hexapod_twin_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_twin_compare PUBLIC hexapod_lcmtypes hexapod_robot)
 add_executable(hexapod-twin-compare twin_compare_main.cpp)
-target_link_libraries(hexapod-twin-compare PRIVATE hexapod_twin_compare hexapod_bus CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hexapod-twin-compare PRIVATE hexapod_twin_compare hexapod_bus hexapod_log_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS hexapod-twin-compare COMPONENT robot)
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME twin_compare_test SOURCES test/twin_compare_test.cpp LIBS hexapod_twin_compare)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace hexapod::launch {
 namespace {
@@ -79,7 +80,12 @@ void TwinComparer::Keep(const joint_state_t& state, std::vector<Sample>* samples
     s.valid[j] = state.valid[j] && std::isfinite(state.position[j]);
     s.position[j] = s.valid[j] ? state.position[j] : 0;
   }
-  samples->push_back(s);
+  // In time order (states arrive almost in order: the search from the end is short), after
+  // any of the same time, as they arrived.
+  auto at = samples->end();
+  while (at != samples->begin() && (at - 1)->t_us > s.t_us) --at;
+  samples->insert(at, s);
+  if (samples == &hw_samples_) newest_hw_us_ = std::max(newest_hw_us_, s.t_us);
 }
 
 void TwinComparer::AddPhase(int64_t tick, const std::array<bool, kNumLegs>& lifted) {
@@ -99,12 +105,18 @@ void TwinComparer::Compare(const joint_state_t& sim, const joint_state_t& hw) {
   }
 }
 
-TwinMeasure TwinComparer::Measure() const {
+TwinMeasure TwinComparer::Recent(double window_s) const {
+  if (newest_hw_us_ < 0 || !std::isfinite(window_s)) return {};
+  return Measure(newest_hw_us_ - std::llround(std::clamp(window_s, 0.0, 1e6) * 1e6));
+}
+
+TwinMeasure TwinComparer::Measure(int64_t from_us) const {
   TwinMeasure m;
-  auto by_time = [](const Sample& a, const Sample& b) { return a.t_us < b.t_us; };
-  std::vector<Sample> sim = sim_samples_, hw = hw_samples_;
-  std::stable_sort(sim.begin(), sim.end(), by_time);
-  std::stable_sort(hw.begin(), hw.end(), by_time);
+  const std::vector<Sample>& sim = sim_samples_;
+  const std::span<const Sample> hw(
+      std::lower_bound(hw_samples_.begin(), hw_samples_.end(), from_us,
+                       [](const Sample& a, int64_t t) { return a.t_us < t; }),
+      hw_samples_.end());
   // Neighbours further apart than two command periods: states are missing between them.
   const int64_t max_gap_us = std::llround(2 * config_.command_period_s * 1e6);
 
@@ -128,7 +140,10 @@ TwinMeasure TwinComparer::Measure() const {
   for (int j = 0; j < kNumJoints; ++j) {
     m.rms_per_joint_rad[j] = all[j].Rms();
     m.max_abs_per_joint_rad[j] = all[j].max_abs;
-    m.max_abs_rad = std::max(m.max_abs_rad, all[j].max_abs);
+    if (all[j].n > 0 && (m.worst_joint < 0 || all[j].max_abs > m.max_abs_rad)) {
+      m.max_abs_rad = all[j].max_abs;
+      m.worst_joint = j;
+    }
     total_sq += all[j].sum_sq;
     total_n += all[j].n;
     m.stance_rms_per_joint_rad[j] = stance[j].Rms();
@@ -147,12 +162,16 @@ TwinMeasure TwinComparer::Measure() const {
   // curve between samples by an amount that depends on the lag, and would otherwise pull
   // the peak towards the simulator's sample instants. Summed over joints, weighted so by
   // the hardware's spread. Only hardware samples with the simulator around them at every
-  // lag searched count, so that every lag is scored on the same samples.
+  // lag searched count, so that every lag is scored on the same samples. A long run is
+  // scored on every k-th sample, at most kLagSamples of them, so the search stays cheap.
+  constexpr size_t kLagSamples = 4000;
+  const size_t stride = hw.size() / kLagSamples + 1;
   const int64_t step_us = std::max<int64_t>(1, std::llround(config_.lag_step_s * 1e6));
   const int64_t steps = std::max<int64_t>(0, std::llround(config_.max_lag_s * 1e6) / step_us);
   const int64_t reach_us = steps * step_us;
   std::array<std::vector<const Sample*>, kNumJoints> usable;
-  for (const Sample& h : hw) {
+  for (size_t k = 0; k < hw.size(); k += stride) {
+    const Sample& h = hw[k];
     for (int j = 0; j < kNumJoints; ++j) {
       double s = 0;
       if (h.valid[j] && Interpolate(sim, h.t_us - reach_us, j, max_gap_us, &s) &&
@@ -237,7 +256,7 @@ TwinStats TwinComparer::Stats() const {
     total_n += count_[j];
   }
   s.rms_rad = total_n ? std::sqrt(total_sq / total_n) : 0;
-  s.measured = Measure();
+  s.measured = Measure(INT64_MIN);
   return s;
 }
 

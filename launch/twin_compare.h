@@ -30,6 +30,7 @@ struct TwinMeasure {
   int64_t samples = 0;  // hardware samples with a simulated trajectory around them
   double rms_rad = 0;   // over all joints and samples, at zero lag
   double max_abs_rad = 0;
+  int worst_joint = -1;  // the joint of max_abs_rad, -1 with no samples
   JointFigures rms_per_joint_rad{};
   JointFigures max_abs_per_joint_rad{};
   // Per phase of the joint's leg, at zero lag; zero when no gait status was seen.
@@ -71,6 +72,11 @@ class TwinComparer {
   /// Feeds the gait phase of command `tick`: `lifted[leg]` true while that leg swings.
   void AddPhase(int64_t tick, const std::array<bool, kNumLegs>& lifted);
   TwinStats Stats() const;
+  /// The measured comparison of the hardware samples in the last `window_s` of command time
+  /// (up to the newest one): what the live divergence figure shows.
+  TwinMeasure Recent(double window_s) const;
+  /// Command time of the newest hardware sample, microseconds; -1 before any.
+  int64_t newest_hardware_us() const { return newest_hw_us_; }
   /// States not kept because max_samples was reached.
   int64_t dropped() const { return dropped_; }
 
@@ -83,7 +89,8 @@ class TwinComparer {
   };
   void Compare(const joint_state_t& sim, const joint_state_t& hw);
   void Keep(const joint_state_t& state, std::vector<Sample>* samples);
-  TwinMeasure Measure() const;
+  // The measured comparison of the hardware samples at or after `from_us`.
+  TwinMeasure Measure(int64_t from_us) const;
 
   TwinConfig config_;
   // Most recent state of each source per command tick, kept for the last few ticks only.
@@ -92,10 +99,11 @@ class TwinComparer {
   std::array<double, kNumJoints> sum_sq_{};
   std::array<int64_t, kNumJoints> count_{};
   std::array<double, kNumJoints> max_abs_{};
-  // The measured comparison's history, in arrival order.
+  // The measured comparison's history, in time order.
   std::vector<Sample> sim_samples_, hw_samples_;
   std::map<int64_t, std::array<bool, kNumLegs>> lifted_;
   int64_t dropped_ = 0;
+  int64_t newest_hw_us_ = -1;
 };
 
 }  // namespace hexapod::launch

@@ -21,6 +21,7 @@
 #include "bus/decode.h"
 #include "bus/enum_names.h"
 #include "bus/message_types.h"
+#include "robot_model/joint_names.h"
 
 namespace hexapod::logger {
 
@@ -197,6 +198,24 @@ void VisitFields(const servo_status_t& m, V& v) {
   v.Field("num_rejects", m.num_rejects);
   v.Field("reject_reason", m.reject_reason);
   v.Field("reject_count", m.reject_count);
+}
+
+template <class V>
+void VisitFields(const twin_divergence_t& m, V& v) {
+  v.Field("utime", m.utime);
+  v.Field("seq", m.seq);
+  v.Field("window_s", m.window_s);
+  v.Field("samples", m.samples);
+  v.Field("rms_rad", m.rms_rad);
+  v.Field("max_abs_rad", m.max_abs_rad);
+  v.Field("worst_joint", m.worst_joint, Labels{.value_name = [](int j) -> std::string {
+            return j >= 0 && j < 18 ? JointName(j) : "none";  // 18 joints
+          }});
+  v.Field("lag_s", m.lag_s);
+  v.Field("rms_per_joint_rad", m.rms_per_joint_rad, Labels{Elements::kJoints});
+  v.Field("run_rms_rad", m.run_rms_rad);
+  v.Field("run_max_abs_rad", m.run_max_abs_rad);
+  v.Field("rejected", m.rejected);
 }
 
 template <class V>

@@ -8,6 +8,7 @@
 
 #include "bus/enum_names.h"
 #include "robot_model/attitude.h"
+#include "robot_model/joint_names.h"
 
 namespace hexapod::viewer {
 namespace {
@@ -107,6 +108,21 @@ std::vector<OverlayLine> BuildOverlay(const ViewerState& state, int64_t now_us,
     out.push_back({"deadman / e-stop: unknown (no controller)", kDim});
   }
 
+  // Twin: the simulator's divergence from the hardware (hexapod-twin-compare).
+  if (const auto& d = state.twin_divergence()) {
+    const bool fresh = state.Fresh(Channel::kTwinDivergence, now_us);
+    const bool agree = d->rms_rad < kTwinRmsGoalRad && d->max_abs_rad < kTwinMaxGoalRad;
+    const std::string worst = d->worst_joint >= 0 ? " (" + JointName(d->worst_joint) + ")" : "";
+    out.push_back({Format("twin, last %.0f s: rms %.4f rad  max %.3f rad%s  lag %+.1f ms",
+                          d->window_s, d->rms_rad, d->max_abs_rad, worst.c_str(), d->lag_s * 1e3),
+                   !fresh  ? kDim
+                   : agree ? kGood
+                           : kWarn});
+    out.push_back(
+        {Format("twin, whole run: rms %.4f rad  max %.3f rad", d->run_rms_rad, d->run_max_abs_rad),
+         kDim});
+  }
+
   // Body: truth first, else what the IMU says.
   if (const auto& t = state.sim_truth()) {
     const Eigen::Vector3d rpy = RollPitchYaw(t->orientation) * kRadToDeg;
@@ -133,6 +149,7 @@ std::vector<OverlayLine> BuildOverlay(const ViewerState& state, int64_t now_us,
   for (int i = 0; ctx.show_rates && i < kNumChannels; ++i) {
     const Channel c = static_cast<Channel>(i);
     const ChannelStats& s = state.stats(c);
+    if (c == Channel::kTwinDivergence && s.received == 0 && s.rejected == 0) continue;  // no twin
     std::string line = Format("%-16s", ChannelLabel(c));
     Rgba colour = kDim;
     if (s.received == 0) {

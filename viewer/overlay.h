@@ -1,7 +1,8 @@
 #pragma once
 
 // The text overlay: gait phase, lifted legs, speed, body height and attitude, deadman and
-// e-stop, message rates. Pure: lines of text and their colours from a ViewerState.
+// e-stop, a twin's divergence, message rates. Pure: lines of text and their colours from a
+// ViewerState.
 
 #include <Eigen/Core>
 #include <string>
@@ -24,6 +25,11 @@ struct OverlayContext {
   std::string camera_name;  // current preset or "free"
   bool show_rates = true;   // message rates (off for kinematic previews: there is no bus)
 };
+
+/// A twin agrees (its line drawn green, else amber) below both: rms and largest joint
+/// difference over the window, radians.
+inline constexpr double kTwinRmsGoalRad = 0.005;
+inline constexpr double kTwinMaxGoalRad = 0.03;
 
 /// Roll, pitch, yaw (rad) of a unit quaternion [w, x, y, z] body->world, ZYX convention:
 /// R = Rz(yaw) Ry(pitch) Rx(roll).

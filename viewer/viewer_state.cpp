@@ -59,6 +59,8 @@ const char* ChannelLabel(Channel c) {
       return "JOINT_CMD";
     case Channel::kGaitStatus:
       return "GAIT_STATUS";
+    case Channel::kTwinDivergence:
+      return "TWIN_DIVERGENCE";
   }
   return "?";
 }
@@ -139,6 +141,21 @@ bool ViewerState::OnGaitStatus(const gait_status_t& msg, int64_t now_us) {
   }
   gait_status_ = msg;
   Accept(Channel::kGaitStatus, now_us);
+  return true;
+}
+
+bool ViewerState::OnTwinDivergence(const twin_divergence_t& msg, int64_t now_us) {
+  if (!std::isfinite(msg.window_s) || !std::isfinite(msg.rms_rad) ||
+      !std::isfinite(msg.max_abs_rad) || !std::isfinite(msg.lag_s) ||
+      !AllFinite(msg.rms_per_joint_rad) || !std::isfinite(msg.run_rms_rad) ||
+      !std::isfinite(msg.run_max_abs_rad)) {
+    return Reject(Channel::kTwinDivergence, RejectReason::kNonFinite);
+  }
+  if (msg.worst_joint < -1 || msg.worst_joint >= 18) {  // 18 joints
+    return Reject(Channel::kTwinDivergence, RejectReason::kOutOfRange);
+  }
+  twin_divergence_ = msg;
+  Accept(Channel::kTwinDivergence, now_us);
   return true;
 }
 

@@ -19,6 +19,7 @@
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
+#include "hexapod/twin_divergence_t.hpp"
 
 namespace hexapod::viewer {
 
@@ -50,13 +51,21 @@ struct ChannelStats {
 };
 
 /// The channels the viewer listens to, for statistics and the overlay.
-enum class Channel { kJointStateSim, kJointStateHardware, kSimTruth, kImu, kJointCmd, kGaitStatus };
-inline constexpr int kNumChannels = 6;
+enum class Channel {
+  kJointStateSim,
+  kJointStateHardware,
+  kSimTruth,
+  kImu,
+  kJointCmd,
+  kGaitStatus,
+  kTwinDivergence
+};
+inline constexpr int kNumChannels = 7;
 /// Short label for the overlay, e.g. "JOINT_STATE sim".
 const char* ChannelLabel(Channel c);
 
 /// Why a message was rejected.
-enum class RejectReason { kMalformed, kNonFinite, kBadSource, kBadQuaternion };
+enum class RejectReason { kMalformed, kNonFinite, kBadSource, kBadQuaternion, kOutOfRange };
 
 class ViewerState {
  public:
@@ -76,6 +85,9 @@ class ViewerState {
   bool OnJointCmd(const joint_cmd_t& msg, int64_t now_us);
   /// Accepts a gait status (overlay). Rejects non-finite body offsets or gait parameters.
   bool OnGaitStatus(const gait_status_t& msg, int64_t now_us);
+  /// Accepts a twin's live divergence figure (overlay). Rejects non-finite figures and a
+  /// worst joint outside -1..17.
+  bool OnTwinDivergence(const twin_divergence_t& msg, int64_t now_us);
   /// Counts a message of `channel` that could not even be decoded.
   void OnUndecodable(Channel channel);
 
@@ -85,6 +97,7 @@ class ViewerState {
   const std::optional<imu_t>& imu() const { return imu_; }
   const std::optional<joint_cmd_t>& joint_cmd() const { return joint_cmd_; }
   const std::optional<gait_status_t>& gait_status() const { return gait_status_; }
+  const std::optional<twin_divergence_t>& twin_divergence() const { return twin_divergence_; }
 
   const ChannelStats& stats(Channel c) const { return stats_[static_cast<int>(c)]; }
   /// True when `c` has a message younger than kStaleAfterS at `now_us`.
@@ -103,8 +116,9 @@ class ViewerState {
   std::optional<imu_t> imu_;
   std::optional<joint_cmd_t> joint_cmd_;
   std::optional<gait_status_t> gait_status_;
+  std::optional<twin_divergence_t> twin_divergence_;
   std::array<ChannelStats, kNumChannels> stats_{};
-  std::array<int64_t, 4> reasons_{};
+  std::array<int64_t, 5> reasons_{};
 };
 
 }  // namespace hexapod::viewer

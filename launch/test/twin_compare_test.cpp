@@ -168,5 +168,22 @@ TEST(TwinCompareTest, StatesWithoutASampleOffsetOrWithGapsAreNotMeasured) {
   EXPECT_EQ(gap.Stats().measured.samples, 0);
 }
 
+TEST(TwinCompareTest, RecentCoversOnlyTheLastWindowAndNamesTheWorstJoint) {
+  TwinComparer c;
+  // Joint 7 is 0.1 rad off for the first 2 s, then the twin agrees exactly.
+  auto sim = [](int j, double t) { return 0.3 * std::sin(2 * t) + 0.01 * j; };
+  auto hw = [&](int j, double t) { return sim(j, t) + (j == 7 && t < 2.0 ? 0.1 : 0.0); };
+  Feed(&c, sim, hw, 4);
+  EXPECT_EQ(c.newest_hardware_us(), std::llround((199 * kPeriodS + 0.013) * 1e6));
+  const TwinMeasure run = c.Stats().measured;
+  EXPECT_NEAR(run.max_abs_rad, 0.1, 1e-3);
+  EXPECT_EQ(run.worst_joint, 7);
+  const TwinMeasure recent = c.Recent(1.0);
+  EXPECT_LT(recent.max_abs_rad, 1e-3);  // interpolation only
+  EXPECT_NEAR(recent.samples, 100, 2);  // 1 s of 100 Hz hardware states
+  EXPECT_NEAR(c.Recent(3.0).max_abs_rad, 0.1, 1e-3);
+  EXPECT_EQ(TwinComparer().Recent(1.0).worst_joint, -1);
+}
+
 }  // namespace
 }  // namespace hexapod::launch

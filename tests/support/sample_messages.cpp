@@ -105,4 +105,14 @@ sim_status_t Sample() {
   m.reject_count = {1, 2};
   return m;
 }
+template <>
+twin_divergence_t Sample() {
+  twin_divergence_t m{};
+  m.utime = 2'000'000;
+  m.window_s = 5;
+  m.samples = 250;
+  m.rms_rad = 0.004;
+  m.worst_joint = 4;
+  return m;
+}
 }  // namespace hexapod::test

@@ -109,6 +109,36 @@ TEST(OverlayTest, ShowsSpeedHeightAndAttitudeFromTruth) {
   EXPECT_TRUE(Contains(lines, "roll +5.7"));
 }
 
+TEST(OverlayTest, ShowsTheTwinsDivergenceAndWhetherItAgrees) {
+  ViewerState s;
+  EXPECT_FALSE(Contains(BuildOverlay(s, 0, OverlayContext{}), "twin"));
+  EXPECT_FALSE(Contains(BuildOverlay(s, 0, OverlayContext{}), "TWIN_DIVERGENCE"));
+  twin_divergence_t d{};
+  d.window_s = 5;
+  d.rms_rad = 0.0068;
+  d.max_abs_rad = 0.247;
+  d.worst_joint = 4;  // leg 2, knee
+  d.lag_s = -0.0008;
+  d.run_rms_rad = 0.0071;
+  d.run_max_abs_rad = 0.25;
+  ASSERT_TRUE(s.OnTwinDivergence(d, 0));
+  auto lines = BuildOverlay(s, 0, OverlayContext{});
+  const OverlayLine* line = Find(lines, "twin, last 5 s");
+  ASSERT_NE(line, nullptr);
+  EXPECT_EQ(line->text, "twin, last 5 s: rms 0.0068 rad  max 0.247 rad (leg2_knee)  lag -0.8 ms");
+  const Rgba warn = line->colour;
+  EXPECT_TRUE(Contains(lines, "twin, whole run: rms 0.0071 rad  max 0.250 rad"));
+  EXPECT_TRUE(Contains(lines, "TWIN_DIVERGENCE"));
+  // Within the goals it is drawn in another colour; stale, dimmed.
+  d.rms_rad = 0.004;
+  d.max_abs_rad = 0.02;
+  ASSERT_TRUE(s.OnTwinDivergence(d, 0));
+  const Rgba good = Find(BuildOverlay(s, 0, OverlayContext{}), "twin, last")->colour;
+  EXPECT_NE(good.g, warn.g);
+  const Rgba stale = Find(BuildOverlay(s, 2'000'000, OverlayContext{}), "twin, last")->colour;
+  EXPECT_NE(stale.g, good.g);
+}
+
 TEST(OverlayTest, SaysWhatIsMissingAndWhatIsStale) {
   ViewerState s;
   auto lines = BuildOverlay(s, 0, OverlayContext{});

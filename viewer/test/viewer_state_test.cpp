@@ -117,6 +117,26 @@ TEST(ViewerStateTest, RejectsNonFiniteCommandsAndGaitStatus) {
   EXPECT_EQ(s.TotalRejected(), 2);
 }
 
+TEST(ViewerStateTest, RejectsANonFiniteOrOutOfRangeTwinDivergence) {
+  ViewerState s;
+  twin_divergence_t d{};
+  d.worst_joint = 17;
+  EXPECT_TRUE(s.OnTwinDivergence(d, 0));
+  twin_divergence_t bad = d;
+  bad.rms_per_joint_rad[3] = std::nan("");
+  EXPECT_FALSE(s.OnTwinDivergence(bad, 1));
+  bad = d;
+  bad.lag_s = INFINITY;
+  EXPECT_FALSE(s.OnTwinDivergence(bad, 1));
+  bad = d;
+  bad.worst_joint = 18;
+  EXPECT_FALSE(s.OnTwinDivergence(bad, 1));
+  EXPECT_EQ(s.stats(Channel::kTwinDivergence).rejected, 3);
+  EXPECT_EQ(s.rejected(RejectReason::kNonFinite), 2);
+  EXPECT_EQ(s.rejected(RejectReason::kOutOfRange), 1);
+  EXPECT_EQ(s.twin_divergence()->worst_joint, 17);  // the last good one stays
+}
+
 TEST(ViewerStateTest, UndecodableMessagesAreCounted) {
   ViewerState s;
   s.OnUndecodable(Channel::kImu);
