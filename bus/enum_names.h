@@ -56,6 +56,12 @@ inline std::string JointSourceName(int source) {
 }
 
 /// gait_config_t::ik_mode: "closed loop", "open loop".
+inline std::string LevelModeName(int level_mode) {
+  if (level_mode == gait_config_t::LEVEL_OFF) return "off";
+  if (level_mode == gait_config_t::LEVEL_IMU) return "level";
+  return "level mode " + std::to_string(level_mode);
+}
+
 inline std::string IkModeName(int ik_mode) {
   if (ik_mode == gait_config_t::IK_CLOSED_LOOP) return "closed loop";
   if (ik_mode == gait_config_t::IK_OPEN_LOOP) return "open loop";

@@ -3,7 +3,7 @@
 # on it. See README.md.
 add_library(hexapod_gait_core SHARED gait_table.cpp body_motion.cpp diff_ik.cpp gait_core_config.cpp
   gait_core.cpp gait_sequences.cpp touchdown.cpp failed_legs.cpp static_stability.cpp
-  controller_config.cpp input_guard.cpp leg_monitor.cpp controller.cpp)
+  controller_config.cpp input_guard.cpp leg_monitor.cpp body_levelling.cpp controller.cpp)
 target_include_directories(hexapod_gait_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_gait_core PUBLIC hexapod_robot Eigen3::Eigen)
 install(TARGETS hexapod_gait_core LIBRARY DESTINATION ${HEXAPOD_INSTALL_LIBDIR} COMPONENT common)
@@ -20,6 +20,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME static_stability_test SOURCES test/static_stability_test.cpp
                    LIBS hexapod_gait_core)
   hexapod_add_test(NAME leg_monitor_test SOURCES test/leg_monitor_test.cpp LIBS hexapod_gait_core)
+  hexapod_add_test(NAME body_levelling_test SOURCES test/body_levelling_test.cpp LIBS hexapod_gait_core)
   hexapod_add_test(NAME five_legs_test SOURCES test/five_legs_test.cpp LIBS hexapod_gait_core)
   hexapod_add_test(NAME controller_test SOURCES test/controller_test.cpp LIBS hexapod_controller_lcm)
 endif()

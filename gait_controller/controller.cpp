@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robot_model/attitude.h"
+
 namespace hexapod::gait {
 namespace {
 
@@ -18,6 +20,8 @@ Controller::Controller(const RobotDescription& robot, const ControllerConfig& co
     : robot_(robot),
       config_(config),
       core_((config.Validate(), robot), config.core),
+      leveller_(config.levelling, 1.0 / config.core.control_rate_hz,
+                {robot.body_limit_rotation_rad[0], robot.body_limit_rotation_rad[1]}),
       legs_(config.legs) {
   robot_.gait.control_rate_hz = config_.core.control_rate_hz;
   max_step_rad_ = robot_.MaxJointStepRad();
@@ -142,6 +146,31 @@ void Controller::OnImu(const ImuMeasurement& m) {
     return;
   }
   imu_seq_.Record(m.seq);
+  const std::array<double, 3> rpy = RollPitchYaw(m.orientation.data());
+  imu_attitude_ = {rpy[0], rpy[1]};
+  imu_seen_tick_ = last_tick_ + 1;
+  imu_new_ = true;
+}
+
+void Controller::Level(int64_t tick) {
+  if (core_.mode() != Mode::kStanding) {
+    leveller_.Reset();
+    core_.SetLevelling(Eigen::Vector2d::Zero());
+    return;
+  }
+  // Each sample is used once; between samples, and once they are stale (counted), the
+  // correction holds.
+  const bool stale =
+      imu_seen_tick_ < 0 || tick - imu_seen_tick_ > leveller_.config().imu_timeout_ticks;
+  const BodyOffset& offset = core_.body_offset();
+  RollPitch c = leveller_.correction();
+  if (imu_new_) {
+    c = leveller_.Step(imu_attitude_, {offset[3], offset[4]});
+  } else if (stale) {
+    c = leveller_.Step(std::nullopt, {offset[3], offset[4]});
+  }
+  imu_new_ = false;
+  core_.SetLevelling(Eigen::Vector2d(c[0], c[1]));
 }
 
 MotionCommand Controller::MotionOf(const TeleopInput& m) {
@@ -187,6 +216,8 @@ JointTargets Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
   // logger before this command may have reached the controller only after its tick).
   out.sim_state_seq = sim_.seq.last();
   out.hw_state_seq = hw_.seq.last();
+  // The IMU sample levelling had; -1 without levelling, which reads none.
+  out.imu_seq = config_.levelling.mode == LevelMode::kOff ? -1 : imu_seq_.last();
   out.torque_enable = true;
 
   if (!started_) {
@@ -259,6 +290,7 @@ void Controller::StepCore(int64_t tick) {
   // tick (lockstep) or of the last two periods (wall clock); the real robot's when it has
   // one, so that a twin simulator beside it does not decide when the robot steps.
   core_.SetMeasured(hw_.FreshAt(tick) ? &hw_.q : sim_.FreshAt(tick) ? &sim_.q : nullptr);
+  Level(tick);
   core_.Step(move ? MotionOf(active_) : MotionCommand{});
   if (deadman_) {
     if (released_)
@@ -350,6 +382,8 @@ ControllerStatus Controller::Status() const {
     for (int j = 0; j < 3; ++j) s.saturated[JointIndex(i, j)] = (core_.saturated(i) >> j) & 1;
   }
   for (int a = 0; a < 6; ++a) s.body_offset[a] = core_.body_offset()[a];
+  s.body_level = {core_.body_level()[0], core_.body_level()[1]};
+  s.level_held_ticks = leveller_.held_ticks();
   s.stride_m = core_.gait().stride_m;
   s.foot_height_m = core_.gait().foot_height_m;
   s.saturation_count = core_.saturation_count();

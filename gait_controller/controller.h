@@ -27,6 +27,7 @@
 #include <map>
 #include <string>
 
+#include "gait_controller/body_levelling.h"
 #include "gait_controller/controller_config.h"
 #include "gait_controller/controller_io.h"
 #include "gait_controller/gait_core.h"
@@ -44,7 +45,7 @@ class Controller {
   void OnTeleop(const TeleopInput& m);
   /// A joint measurement (simulator or servo driver).
   void OnJointState(const JointMeasurement& m);
-  /// An IMU sample: checked and counted (not used for control yet).
+  /// An IMU sample: checked and counted; its attitude levels the body (body_levelling.h).
   void OnImu(const ImuMeasurement& m);
   /// Counts a rejected input the shell saw (e.g. "teleop_malformed": it did not decode).
   void CountReject(const std::string& reason);
@@ -79,6 +80,7 @@ class Controller {
   void StepCore(int64_t tick);
   void GuardOutput(JointTargets* out);
   void WatchLegs(int64_t tick);
+  void Level(int64_t tick);
 
   RobotDescription robot_;
   ControllerConfig config_;
@@ -131,6 +133,10 @@ class Controller {
   };
   SourceState hw_, sim_;
   SequenceTracker imu_seq_;
+  RollPitch imu_attitude_{};
+  int64_t imu_seen_tick_ = -1;  // controller tick at which the last good sample arrived
+  bool imu_new_ = false;        // a good sample arrived since the last levelling step
+  BodyLeveller leveller_;
 
   LegJointArray last_cmd_{};
   LegMonitor legs_;

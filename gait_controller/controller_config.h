@@ -3,6 +3,7 @@
 // The controller's settings: the gait core's, and the timeouts, tolerances and sanity ranges
 // of the controller around it.
 
+#include "gait_controller/body_levelling.h"
 #include "gait_controller/gait_core.h"
 #include "gait_controller/leg_monitor.h"
 #include "robot_model/description.h"
@@ -12,6 +13,7 @@ namespace hexapod::gait {
 struct ControllerConfig {
   GaitCoreConfig core;            // rate, IK mode, gait, stand duration, rate limits
   LegMonitorConfig legs;          // lost-leg detection
+  LevellingConfig levelling;      // body levelling from the IMU (off by default)
   int deadman_ticks = 25;         // teleop stale after this many ticks without a new seq (>= 1)
   int startup_window_ticks = 25;  // wait this long for a measured joint state (>= 0)
   bool auto_stand = false;        // stand up as soon as started, without a request

@@ -35,6 +35,22 @@ void AddControllerFlags(CLI::App& app, ControllerFlags* f) {
   app.add_flag("--recentre,!--no-recentre", f->recentre,
                "re-centre the stance while walking (default); --no-recentre: the paper's "
                "Table II alone (the stance drifts when the walk vector or yaw rate changes)");
+  app.add_option("--level", f->level,
+                 "body attitude: off (default, the paper's: parallel to the stance feet) or "
+                 "level (roll and pitch held level from HEXAPOD_IMU, teleop body commands on "
+                 "top)")
+      ->check(CLI::IsMember({"off", "level"}))
+      ->capture_default_str();
+  app.add_option("--level-kp", f->level_kp, "levelling's proportional gain")
+      ->check(bus::FiniteRange(0.0, 10.0))
+      ->capture_default_str();
+  app.add_option("--level-ki", f->level_ki, "levelling's integral gain, 1/s")
+      ->check(bus::FiniteRange(0.0, 100.0))
+      ->capture_default_str();
+  app.add_option("--level-imu-timeout", f->level_imu_timeout_s,
+                 "seconds after which an IMU sample is stale: levelling holds its correction")
+      ->check(bus::FiniteRange(0.001, 10.0))
+      ->capture_default_str();
 }
 
 RobotDescription WithRate(RobotDescription robot, const ControllerFlags& flags) {
@@ -53,6 +69,14 @@ void ApplyControllerFlags(const CLI::App& app, const ControllerFlags& f, bool on
   if (apply("--touchdown-timeout")) cfg->SetTouchdownTimeout(f.touchdown_timeout_s);
   if (apply("--touchdown-tolerance")) cfg->core.touchdown_tolerance_m = f.touchdown_tolerance_m;
   if (apply("--recentre")) cfg->core.recentre = f.recentre;
+  if (apply("--level"))
+    cfg->levelling.mode = f.level == "level" ? LevelMode::kLevel : LevelMode::kOff;
+  if (apply("--level-kp")) cfg->levelling.kp = f.level_kp;
+  if (apply("--level-ki")) cfg->levelling.ki_per_s = f.level_ki;
+  if (apply("--level-imu-timeout")) {
+    cfg->levelling.imu_timeout_ticks = std::max(
+        1, static_cast<int>(std::lround(f.level_imu_timeout_s * cfg->core.control_rate_hz)));
+  }
 }
 
 }  // namespace hexapod::gait

@@ -19,10 +19,15 @@ struct ControllerFlags {
   double touchdown_timeout_s = kDefaultTouchdownTimeoutS;
   double touchdown_tolerance_m = kDefaultTouchdownToleranceM;
   bool recentre = true;
+  std::string level = "off";
+  double level_kp = LevellingConfig{}.kp;
+  double level_ki = LevellingConfig{}.ki_per_s;
+  double level_imu_timeout_s = 0.1;
 };
 
 /// Adds --rate, --ik-mode, --auto-stand/--no-auto-stand, --deadman, --startup-window,
-/// --touchdown-timeout, --touchdown-tolerance and --recentre/--no-recentre, writing to *flags.
+/// --touchdown-timeout, --touchdown-tolerance, --recentre/--no-recentre and the levelling's
+/// --level, --level-kp, --level-ki, --level-imu-timeout, writing to *flags.
 void AddControllerFlags(CLI::App& app, ControllerFlags* flags);
 
 /// The description with --rate applied (when given).

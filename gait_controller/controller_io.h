@@ -78,6 +78,7 @@ struct JointTargets {
   int64_t state_tick = -1;     // lockstep: the simulator state that triggered this tick
   int64_t sim_state_seq = -1;  // the last joint state received per source before the tick
   int64_t hw_state_seq = -1;
+  int64_t imu_seq = -1;  // levelling on: the last IMU sample received before the tick, else -1
   std::array<double, kNumJoints> position{};  // rad, within the joint limits
   bool torque_enable = true;                  // false: e-stop
 };
@@ -107,6 +108,8 @@ struct ControllerStatus {
   std::array<double, 3 * kNumLegs> foot_position{};  // m, per leg [x, y, z], centre frame
   std::array<double, kNumLegs> foot_error_m{};
   std::array<double, 6> body_offset{};  // [x, y, z] m, [roll, pitch, yaw] rad
+  std::array<double, 2> body_level{};   // rad, roll and pitch levelling adds to it
+  int64_t level_held_ticks = 0;         // ticks levelling held for want of a fresh IMU sample
   double stride_m = 0, foot_height_m = 0;
   std::array<bool, kNumJoints> saturated{};
   int64_t saturation_count = 0;

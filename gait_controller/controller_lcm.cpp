@@ -69,6 +69,7 @@ joint_cmd_t ToLcm(const JointTargets& t) {
   m.state_tick = t.state_tick;
   m.sim_state_seq = t.sim_state_seq;
   m.hw_state_seq = t.hw_state_seq;
+  m.imu_seq = t.imu_seq;
   std::copy(t.position.begin(), t.position.end(), m.position);
   m.torque_enable = t.torque_enable;
   return m;
@@ -93,6 +94,8 @@ gait_status_t ToLcm(const ControllerStatus& s) {
   std::copy(s.foot_position.begin(), s.foot_position.end(), m.foot_position);
   std::copy(s.foot_error_m.begin(), s.foot_error_m.end(), m.foot_error_m);
   std::copy(s.body_offset.begin(), s.body_offset.end(), m.body_offset);
+  std::copy(s.body_level.begin(), s.body_level.end(), m.body_level);
+  m.level_held_ticks = s.level_held_ticks;
   m.stride_m = s.stride_m;
   m.foot_height_m = s.foot_height_m;
   for (int j = 0; j < kNumJoints; ++j) m.saturated[j] = s.saturated[j];
@@ -128,6 +131,11 @@ gait_config_t ConfigMessage(const ControllerConfig& c) {
   m.touchdown_tolerance_m = c.core.touchdown_tolerance_m;
   m.recentre = c.core.recentre;
   m.recentre_step_fraction = c.core.recentre_step_fraction;
+  m.level_mode =
+      c.levelling.mode == LevelMode::kLevel ? gait_config_t::LEVEL_IMU : gait_config_t::LEVEL_OFF;
+  m.level_kp = c.levelling.kp;
+  m.level_ki = c.levelling.ki_per_s;
+  m.level_imu_timeout_ticks = c.levelling.imu_timeout_ticks;
   return m;
 }
 
@@ -139,6 +147,10 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
   }
   if (m.ik_mode != gait_config_t::IK_CLOSED_LOOP && m.ik_mode != gait_config_t::IK_OPEN_LOOP) {
     if (why) *why = "ik_mode " + std::to_string(m.ik_mode);
+    return false;
+  }
+  if (m.level_mode != gait_config_t::LEVEL_OFF && m.level_mode != gait_config_t::LEVEL_IMU) {
+    if (why) *why = "level_mode " + std::to_string(m.level_mode);
     return false;
   }
   if (m.control_rate_hz != c.core.control_rate_hz) {
@@ -158,6 +170,10 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
   c.core.touchdown_tolerance_m = m.touchdown_tolerance_m;
   c.core.recentre = m.recentre;
   c.core.recentre_step_fraction = m.recentre_step_fraction;
+  c.levelling.mode = m.level_mode == gait_config_t::LEVEL_IMU ? LevelMode::kLevel : LevelMode::kOff;
+  c.levelling.kp = m.level_kp;
+  c.levelling.ki_per_s = m.level_ki;
+  c.levelling.imu_timeout_ticks = m.level_imu_timeout_ticks;
   try {
     c.Validate();
   } catch (const std::invalid_argument& e) {

@@ -83,6 +83,8 @@ void GaitCore::Reset(const LegJointArray& q, Mode mode) {
   s_.failed.fill(false);
   s_.returning.fill(false);
   s_.support_shift.setZero();
+  s_.level.setZero();
+  s_.level_goal.setZero();
   RefreshTargets();
   UpdateStabilityMargin();
 }
@@ -151,10 +153,17 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
   const double max_shift = model_.config.support_shift_speed_m_s * model_.dt;
   shift = to_goal.norm() <= max_shift ? shift_goal
                                       : Eigen::Vector3d(shift + to_goal.normalized() * max_shift);
-  if (next == s_.offset && shift == s_.support_shift) return;
+  // Levelling turns it on top of both, towards its goal.
+  const Eigen::Vector2d level_goal = to_neutral ? Eigen::Vector2d::Zero() : s_.level_goal;
+  Eigen::Vector2d level = s_.level;
+  const double max_turn = model_.config.max_body_rate_rad_s * model_.dt;
+  for (int a = 0; a < 2; ++a) level[a] += std::clamp(level_goal[a] - level[a], -max_turn, max_turn);
+  if (next == s_.offset && shift == s_.support_shift && level == s_.level) return;
   BodyOffset from = s_.offset, to = next;
   from.head<3>() += s_.support_shift;
   to.head<3>() += shift;
+  from.segment<2>(3) += s_.level;
+  to.segment<2>(3) += level;
   // The body moves by T_b (old body frame -> new); planted feet by its inverse.
   const Eigen::Isometry3d tb = BodyOffsetPose(from).inverse() * BodyOffsetPose(to);
   const Eigen::Isometry3d tb_inv = tb.inverse();
@@ -172,6 +181,11 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
   }
   s_.offset = next;
   s_.support_shift = shift;
+  s_.level = level;
+}
+
+void GaitCore::SetLevelling(const Eigen::Vector2d& roll_pitch) {
+  for (int a = 0; a < 2; ++a) s_.level_goal[a] = Finite(roll_pitch[a]);
 }
 
 void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {

@@ -109,7 +109,9 @@ struct GaitState {
   std::array<bool, kNumLegs> failed{};
   std::array<bool, kNumLegs> returning{};  // no longer failed, on its way down to home
   Eigen::Vector3d support_shift = Eigen::Vector3d::Zero();  // m, body towards the stance, and up
-  double stability_margin_m = 0;                            // of the commanded stance
+  Eigen::Vector2d level = Eigen::Vector2d::Zero();  // rad, roll and pitch added by levelling
+  Eigen::Vector2d level_goal = Eigen::Vector2d::Zero();
+  double stability_margin_m = 0;  // of the commanded stance
 };
 
 class GaitCore {
@@ -144,6 +146,11 @@ class GaitCore {
   /// while a leg is failed.
   void SetFailedLegs(const std::array<bool, kNumLegs>& failed);
 
+  /// The levelling correction (body_levelling.h), roll and pitch in rad: while standing the
+  /// body turns towards it on top of the commanded offset, at the body rate limit; sitting
+  /// down brings it back to zero. Non-finite values count as zero.
+  void SetLevelling(const Eigen::Vector2d& roll_pitch);
+
   /// One control tick.
   void Step(const MotionCommand& command);
 
@@ -170,7 +177,8 @@ class GaitCore {
   const GaitParams& requested_gait() const { return s_.gait_pending ? s_.pending_gait : s_.gait; }
   double lift_magnitude() const { return s_.lift_mag; }  // paper's lift_mag for the gait
   const BodyOffset& body_offset() const { return s_.offset; }
-  int saturated(int leg) const { return s_.saturated[leg]; }  // bit mask, last tick
+  const Eigen::Vector2d& body_level() const { return s_.level; }  // roll, pitch added, rad
+  int saturated(int leg) const { return s_.saturated[leg]; }      // bit mask, last tick
   int64_t saturation_count() const { return s_.saturation_count; }
   int64_t damped_count() const { return s_.damped_count; }
   const std::string& activity() const { return s_.activity; }  // what the sequence is doing

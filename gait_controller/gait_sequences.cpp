@@ -144,13 +144,13 @@ bool GaitCore::SequenceStep(const MotionCommand& c) {
       }
       case ActionKind::kBodyNeutral: {
         s_.activity = "bringing the body back to neutral";
-        if (s_.offset.isZero(0)) {
+        if (s_.offset.isZero(0) && s_.level.isZero(0)) {
           used_tick = false;
           done = true;
           break;
         }
         BodyStep(c, /*to_neutral=*/true);
-        done = s_.offset.isZero(0);
+        done = s_.offset.isZero(0) && s_.level.isZero(0);
         break;
       }
     }

@@ -31,6 +31,9 @@ std::string ElementName(Elements elements, size_t i) {
     case Elements::kRollPitchYaw:
       if (i < 3) return kPoseNames[3 + i];
       break;
+    case Elements::kRollPitch:
+      if (i < 2) return kPoseNames[3 + i];
+      break;
     case Elements::kPose:
       if (i < 6) return kPoseNames[i];
       break;

@@ -27,8 +27,19 @@ namespace hexapod::logger {
 
 /// What an array's elements are, for their names: kIndex "0", "1", ..; kJoints "leg1_hip" ..
 /// "leg6_ankle"; kLegs "leg1" .. "leg6"; kLegXyz "leg1_x" .. "leg6_z"; kXyz, kXy, kWxyz
-/// (quaternion), kRollPitchYaw, kPose (x, y, z, roll, pitch, yaw).
-enum class Elements { kIndex, kJoints, kLegs, kLegXyz, kXyz, kXy, kWxyz, kRollPitchYaw, kPose };
+/// (quaternion), kRollPitchYaw, kRollPitch, kPose (x, y, z, roll, pitch, yaw).
+enum class Elements {
+  kIndex,
+  kJoints,
+  kLegs,
+  kLegXyz,
+  kXyz,
+  kXy,
+  kWxyz,
+  kRollPitchYaw,
+  kRollPitch,
+  kPose
+};
 
 /// How the log tools label a field beyond its name.
 struct Labels {
@@ -58,6 +69,8 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("foot_position", m.foot_position, Labels{Elements::kLegXyz});
   v.Field("foot_error_m", m.foot_error_m, Labels{Elements::kLegs});
   v.Field("body_offset", m.body_offset, Labels{Elements::kPose});
+  v.Field("body_level", m.body_level, Labels{Elements::kRollPitch});
+  v.Field("level_held_ticks", m.level_held_ticks);
   v.Field("stride_m", m.stride_m);
   v.Field("foot_height_m", m.foot_height_m);
   v.Bool("saturated", m.saturated, Labels{Elements::kJoints});
@@ -92,6 +105,10 @@ void VisitFields(const gait_config_t& m, V& v) {
   v.Field("touchdown_tolerance_m", m.touchdown_tolerance_m);
   v.Bool("recentre", m.recentre);
   v.Field("recentre_step_fraction", m.recentre_step_fraction);
+  v.Field("level_mode", m.level_mode, Labels{.value_name = bus::LevelModeName});
+  v.Field("level_kp", m.level_kp);
+  v.Field("level_ki", m.level_ki);
+  v.Field("level_imu_timeout_ticks", m.level_imu_timeout_ticks);
   v.Bool("auth_required", m.auth_required);
   v.Field("auth_key_id", m.auth_key_id);
 }
@@ -144,6 +161,7 @@ void VisitFields(const joint_cmd_t& m, V& v) {
   v.Field("state_tick", m.state_tick);
   v.Field("sim_state_seq", m.sim_state_seq);
   v.Field("hw_state_seq", m.hw_state_seq);
+  v.Field("imu_seq", m.imu_seq);
   v.Field("position", m.position, Labels{Elements::kJoints});
   v.Bool("torque_enable", m.torque_enable);
   v.Field("auth_key_id", m.auth_key_id);

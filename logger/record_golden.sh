@@ -15,7 +15,7 @@ if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   exec "$root/tools/netns-run" "$0" "$build" "$@"
 fi
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(walk_straight turn body_manipulation direction_change deadman wall_clock paper_flags)
+[ ${#names[@]} -gt 0 ] || names=(walk_straight turn body_manipulation direction_change deadman wall_clock paper_flags levelling)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for name in "${names[@]}"; do
@@ -24,10 +24,13 @@ for name in "${names[@]}"; do
   # Controller flags: defaults, except one log made with the paper's own settings.
   gait_flags=()
   [ "$name" = paper_flags ] && gait_flags=(--ik-mode open --no-recentre --touchdown-timeout 0)
+  [ "$name" = levelling ] && gait_flags=(--level level)
   # Only what replay needs, except one log that keeps more for the plots.
   # (HEXAPOD_GAIT_CONFIG: the controller's settings, which replay takes from the log.)
   channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG)'
   [ "$name" = walk_straight ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG|GAIT_STATUS|SIM_TRUTH|IMU)'
+  # Levelling reads the IMU: replay feeds it.
+  [ "$name" = levelling ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG|IMU)'
   # Wall clock: the status shows the controller's first ticks (replay's start-up).
   [ "$name" = wall_clock ] && channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG|GAIT_STATUS)'
   "$build/bin/hexapod-log" record -q --writer native --dir "$work" --file "$name.lcmlog" --channels "$channels" &

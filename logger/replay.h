@@ -14,6 +14,9 @@
 //   command says the controller had received (sim_state_seq, hw_state_seq: per source, by
 //   seq), in log order (a state may reach the logger before a command and the controller
 //   only after that tick).
+// - IMU: the logged HEXAPOD_IMU samples up to and including the one the command names
+//   (imu_seq), in log order; only body levelling reads them, so a log recorded without
+//   levelling replays without them.
 // - settings: `hexapod-log replay` takes them from the log's HEXAPOD_GAIT_CONFIG when it has
 //   one (LoggedGaitConfig), so a run made with non-default flags replays without them.
 // - start-up: the controller publishes joint commands only once started, but a gait status

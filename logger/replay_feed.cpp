@@ -153,6 +153,21 @@ void ReplayFeeder::FeedWallClockStatesFor(size_t c) {
   while (state_next_ < in_.states.size() && state_fed_[state_next_]) ++state_next_;
 }
 
+std::string ReplayFeeder::FeedImuFor(const joint_cmd_t& logged) {
+  // The IMU samples up to the one the command names (one source: its seq grows along the log).
+  bool named = false;
+  while (imu_next_ < in_.imus.size() && in_.imus[imu_next_].msg.seq <= logged.imu_seq) {
+    named = in_.imus[imu_next_].msg.seq == logged.imu_seq;
+    controller_->OnImu(in_.imus[imu_next_++].msg);
+    ++counts_.imu_fed;
+  }
+  if (logged.imu_seq < 0 || imu_named_ == logged.imu_seq) return "";
+  imu_named_ = logged.imu_seq;  // reported once
+  if (named) return "";
+  return "tick " + std::to_string(logged.tick) + ": IMU sample seq " +
+         std::to_string(logged.imu_seq) + " named by the command is not in the log (lost?)";
+}
+
 std::vector<std::string> ReplayFeeder::FeedFor(size_t c) {
   std::vector<std::string> missing;
   const joint_cmd_t& logged = in_.cmds[c].msg;
@@ -162,6 +177,7 @@ std::vector<std::string> ReplayFeeder::FeedFor(size_t c) {
   } else {
     FeedWallClockStatesFor(c);
   }
+  if (std::string m = FeedImuFor(logged); !m.empty()) missing.push_back(m);
   return missing;
 }
 

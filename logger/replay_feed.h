@@ -18,6 +18,7 @@ namespace hexapod::logger {
 struct FeedCounts {
   int64_t teleop_fed = 0;
   int64_t states_fed = 0;
+  int64_t imu_fed = 0;
   int64_t startup_ticks = 0;
   int64_t teleop_skipped = 0;  // logged before the controller was running: never received
   int64_t teleop_refused = 0;  // failed the signature check the recorded controller made
@@ -51,6 +52,7 @@ class ReplayFeeder {
   std::string FeedTeleopFor(const joint_cmd_t& logged);
   std::string FeedLockstepStateFor(const joint_cmd_t& logged);
   void FeedWallClockStatesFor(size_t c);
+  std::string FeedImuFor(const joint_cmd_t& logged);
 
   const std::vector<LoggedEvent>& events_;
   const ReplayInput& in_;
@@ -58,6 +60,8 @@ class ReplayFeeder {
   std::optional<bus::Verifier> verifier_;
   size_t teleop_next_ = 0;
   size_t state_next_ = 0;
+  size_t imu_next_ = 0;
+  int64_t imu_named_ = -1;       // the last IMU seq a command named that was fed (or reported)
   std::vector<bool> state_fed_;  // joint states are fed once each
   bool log_has_sim_ = false, log_has_hw_ = false;
   bool startup_from_status_ = false;

@@ -18,7 +18,7 @@ ReplayInput IndexLog(const std::vector<LoggedEvent>& events, const bus::RobotCha
   ReplayInput in;
   const std::string teleop = ch(channels::kTeleop), joint_state = ch(channels::kJointState),
                     gait_status = ch(channels::kGaitStatus), joint_cmd = ch(channels::kJointCmd),
-                    gait_config = ch(channels::kGaitConfig);
+                    gait_config = ch(channels::kGaitConfig), imu = ch(channels::kImu);
   // One controller's run is replayed: the one whose status comes first (a controller publishes
   // one every tick; a program that only sends joint commands, such as hexapod-pose-cmd or a
   // played-back log, publishes none), else the first to command. The commands and statuses
@@ -35,6 +35,9 @@ ReplayInput IndexLog(const std::vector<LoggedEvent>& events, const bus::RobotCha
     } else if (e.channel == joint_state) {
       joint_state_t m;
       if (Decode(e, &m)) in.states.push_back({index, m});
+    } else if (e.channel == imu) {
+      imu_t m;
+      if (Decode(e, &m)) in.imus.push_back({index, m});
     } else if (e.channel == gait_status) {
       if (Decode(e, &status)) {
         if (replayed_id == 0) replayed_id = status.controller_id;

@@ -11,6 +11,7 @@
 #include "bus/robot_channels.h"
 #include "hexapod/gait_config_t.hpp"
 #include "hexapod/gait_status_t.hpp"
+#include "hexapod/imu_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
@@ -41,6 +42,7 @@ struct StatusStamp {
 struct ReplayInput {
   std::vector<Indexed<teleop_cmd_t>> teleops;
   std::vector<Indexed<joint_state_t>> states;
+  std::vector<Indexed<imu_t>> imus;
   std::vector<Indexed<joint_cmd_t>> cmds;
   std::vector<Indexed<StatusStamp>> statuses;  // the decodable ones
   std::optional<gait_config_t> gait_config;    // the first decodable HEXAPOD_GAIT_CONFIG

@@ -461,3 +461,64 @@ TEST(ControllerTest, GaitChangeSentOnceTakesEffectAtTheBoundary) {
 
 }  // namespace
 }  // namespace hexapod::gait
+
+namespace hexapod::gait {
+namespace {
+
+imu_t Tilted(int64_t seq, double roll, double pitch) {
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+  imu_t m{};
+  m.seq = seq;
+  m.orientation[0] = q.w();
+  m.orientation[1] = q.x();
+  m.orientation[2] = q.y();
+  m.orientation[3] = q.z();
+  m.magnetic[0] = 1;
+  return m;
+}
+
+TEST(ControllerTest, LevelsTheBodyFromTheImuAndHoldsWhenItStops) {
+  ControllerConfig cfg = ControllerConfig::FromDescription(Robot());
+  cfg.levelling.mode = LevelMode::kLevel;
+  ControllerLcm c(Robot(), cfg);
+  c.OnJointState(State(0, Robot().home_rad));
+  int64_t tick = 0, seq = 0;
+  // The ground is tilted 0.1 rad in roll; the IMU reads it plus what the body turned.
+  for (; tick < 150; ++tick) {
+    const gait_status_t s = c.Status();
+    c.OnImu(Tilted(++seq, 0.1 + s.body_level[0], s.body_level[1]));
+    c.Tick(tick, tick * 20000);
+  }
+  EXPECT_NEAR(c.Status().body_level[0], -0.1, 0.005);
+  EXPECT_NEAR(c.Status().body_level[1], 0.0, 0.005);
+  EXPECT_EQ(c.Status().level_held_ticks, 0);
+  // A NaN sample is refused and counted; past the timeout (5 ticks) the correction holds.
+  imu_t bad = Tilted(++seq, 0.3, 0.0);
+  bad.orientation[1] = NAN;
+  c.OnImu(bad);
+  const double held = c.Status().body_level[0];
+  for (int t = 0; t < 20; ++t) c.Tick(tick, tick * 20000), ++tick;
+  EXPECT_EQ(Rejects(c, "imu_non_finite"), 1);
+  EXPECT_EQ(c.Status().level_held_ticks, 15);  // ticks 6..20 after the last sample
+  EXPECT_EQ(c.Status().body_level[0], held);
+  // The joint command names the IMU sample it had (replay feeds up to it).
+  EXPECT_EQ(c.Tick(tick, tick * 20000).imu_seq, seq - 1);
+}
+
+TEST(ControllerTest, WithoutLevellingTheImuMovesNothing) {
+  ControllerLcm c(Robot(), ControllerConfig::FromDescription(Robot()));
+  c.OnJointState(State(0, Robot().home_rad));
+  c.Tick(0, 0);
+  const joint_cmd_t before = c.Tick(1, 20000);
+  for (int64_t t = 2; t < 30; ++t) {
+    c.OnImu(Tilted(t, 0.2, 0.1));
+    c.Tick(t, t * 20000);
+  }
+  const joint_cmd_t after = c.Tick(30, 30 * 20000);
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_EQ(after.position[j], before.position[j]);
+  EXPECT_EQ(c.Status().body_level[0], 0.0);
+}
+
+}  // namespace
+}  // namespace hexapod::gait

@@ -104,8 +104,8 @@ TEST_F(ExportTest, JsonLinesHoldChannelLogTimeAndEveryFieldByName) {
     EXPECT_EQ(keys, (std::vector<std::string>{
                         "channel", "log_utime", "utime", "controller_id", "tick", "period_s",
                         "teleop_seq", "teleop_utime", "teleop_sender", "state_tick",
-                        "sim_state_seq", "hw_state_seq", "position", "torque_enable", "auth_key_id",
-                        "auth_epoch", "auth_counter", "auth_tag"}));
+                        "sim_state_seq", "hw_state_seq", "imu_seq", "position", "torque_enable",
+                        "auth_key_id", "auth_epoch", "auth_counter", "auth_tag"}));
     EXPECT_EQ(j["channel"], channels::kJointCmd);
     EXPECT_EQ(j["log_utime"], 100 + t);
     EXPECT_EQ(j["tick"], t);
@@ -164,17 +164,17 @@ TEST_F(ExportTest, CsvNamesJointColumnsAndArraysWithoutNamesByIndex) {
   const auto lines = Lines(Export(channels::kJointCmd, ExportFormat::kCsv));
   ASSERT_EQ(lines.size(), 4u);
   // The sender holds a comma and quotes: quoted CSV; check the header and numbers only.
-  EXPECT_EQ(
-      lines[0].rfind("channel,log_utime,utime,controller_id,tick,period_s,teleop_seq,teleop_utime,"
-                     "teleop_sender,state_tick,sim_state_seq,hw_state_seq,position_leg1_hip,"
-                     "position_leg1_knee,position_leg1_ankle,position_leg2_hip,",
-                     0),
-      0u)
+  EXPECT_EQ(lines[0].rfind(
+                "channel,log_utime,utime,controller_id,tick,period_s,teleop_seq,teleop_utime,"
+                "teleop_sender,state_tick,sim_state_seq,hw_state_seq,imu_seq,position_leg1_hip,"
+                "position_leg1_knee,position_leg1_ankle,position_leg2_hip,",
+                0),
+            0u)
       << lines[0];
   EXPECT_NE(lines[0].find(",position_leg6_ankle,torque_enable,auth_key_id,auth_epoch,auth_counter,"
                           "auth_tag_0,"),
             std::string::npos);
-  EXPECT_EQ(Split(lines[0]).size(), 2u + 10u + 18u + 1u + 3u + 32u);
+  EXPECT_EQ(Split(lines[0]).size(), 2u + 11u + 18u + 1u + 3u + 32u);
   EXPECT_NE(lines[1].find(",\"pad, \"\"one\"\"\","), std::string::npos) << lines[1];
   EXPECT_EQ(lines[2].rfind("HEXAPOD_JOINT_CMD,101,5010000,0,1,0.01,41,", 0), 0u) << lines[2];
   EXPECT_NE(lines[2].find(",true,0,0,0,0,"), std::string::npos) << "unsigned: zero envelope";

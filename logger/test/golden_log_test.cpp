@@ -71,7 +71,7 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
 INSTANTIATE_TEST_SUITE_P(TestsData, GoldenLogTest,
                          ::testing::Values("walk_straight", "turn", "body_manipulation",
                                            "direction_change", "deadman", "wall_clock",
-                                           "paper_flags"),
+                                           "paper_flags", "levelling"),
                          [](const auto& info) { return info.param; });
 
 TEST(GoldenLogNegativeTest, TheSettingsComeFromTheLog) {
@@ -87,6 +87,20 @@ TEST(GoldenLogNegativeTest, TheSettingsComeFromTheLog) {
   EXPECT_TRUE(s.message->lockstep);
   EXPECT_EQ(s.message->description_hash, FileHash(HEXAPOD_DEFAULT_CONFIG));
   const ReplayResult r = ReplayLog(LoadLog(path), robot, DefaultReplayConfig(robot), {});
+  EXPECT_FALSE(r.ok());
+  EXPECT_GT(r.diverged, 0);
+}
+
+TEST(GoldenLogNegativeTest, LevellingNeedsTheLoggedImu) {
+  // levelling was recorded with hexapod-gait --level level: without its IMU samples the
+  // replayed controller never corrects the body, and the commands diverge.
+  LoadedLog log = LoadLog(kData + "levelling.lcmlog");
+  RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  const RecordedSettings s = RecordedConfig(log.input, &robot, 0);
+  ASSERT_EQ(s.config.levelling.mode, gait::LevelMode::kLevel);
+  ASSERT_GT(log.input.imus.size(), 100u);
+  log.input.imus.clear();
+  const ReplayResult r = ReplayLog(log, robot, s.config, {});
   EXPECT_FALSE(r.ok());
   EXPECT_GT(r.diverged, 0);
 }
