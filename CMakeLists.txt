@@ -74,6 +74,9 @@ endif()
 set(HEXAPOD_DEFAULT_CONFIG ${PROJECT_SOURCE_DIR}/config/tigerbug.toml)
 hexapod_data(DESTINATION config COMPONENT common FILES config/tigerbug.toml)
 hexapod_data(DESTINATION missions COMPONENT common FILES missions/demo.txt)
+hexapod_data(DESTINATION missions/terrain COMPONENT common FILES
+  missions/terrain/step.toml missions/terrain/step.txt missions/terrain/slope.toml
+  missions/terrain/slope.txt missions/terrain/rough.toml missions/terrain/rough.txt)
 
 if(HEXAPOD_BUILD_TESTS)
   enable_testing()
@@ -88,6 +91,7 @@ endif()
 add_subdirectory(lcmtypes)
 add_subdirectory(bus)
 add_subdirectory(robot_model)
+add_subdirectory(terrain)  # the simulator's ground, drawn by the viewer too
 add_subdirectory(gait_controller)
 add_subdirectory(teleop)  # its command script parser is the controller's too
 if(HEXAPOD_BUILD_SIM)

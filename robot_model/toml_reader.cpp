@@ -209,6 +209,19 @@ TomlReader TomlReader::Table(std::string_view key) {
   return TomlReader(node ? node->as_table() : nullptr, Path(key), source_);
 }
 
+std::vector<TomlReader> TomlReader::Tables(std::string_view key) {
+  std::vector<TomlReader> out;
+  const toml::node* node = Find(key, false);
+  if (!node) return out;
+  const toml::array* array = node->as_array();
+  if (!array || !array->is_array_of_tables())
+    Fail(key, "must be an array of tables ([[" + Path(key) + "]])");
+  for (size_t i = 0; i < array->size(); ++i)
+    out.push_back(
+        TomlReader(array->get(i)->as_table(), Path(key) + "[" + std::to_string(i) + "]", source_));
+  return out;
+}
+
 void TomlReader::RejectUnknownKeys() const {
   if (table_) RejectUnknownIn(*table_, "");
 }

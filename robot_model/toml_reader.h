@@ -22,6 +22,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "robot_model/description.h"  // ConfigError
 
@@ -111,6 +112,11 @@ class TomlReader {
   /// key gives an empty reader (every key absent); a present value that is not a table is an
   /// error.
   TomlReader Table(std::string_view key);
+
+  /// The tables of an array of tables (`[[key]]` in TOML), each read with "key[i]" as the
+  /// prefix of its keys in errors. An absent key gives none; a present value that is not an
+  /// array of tables is an error.
+  std::vector<TomlReader> Tables(std::string_view key);
 
   /// Throws ConfigError for the first key of this table (in key order) that no getter asked
   /// for: "unknown key", or "unknown table" for a table. A table that holds keys read through
