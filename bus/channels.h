@@ -16,6 +16,7 @@ inline constexpr const char* kGps = "HEXAPOD_GPS";                   // gps_t, s
 inline constexpr const char* kSimTruth = "HEXAPOD_SIM_TRUTH";        // sim_truth_t, sim
 inline constexpr const char* kServoStatus = "HEXAPOD_SERVO_STATUS";  // servo_status_t, servo
 inline constexpr const char* kSimStatus = "HEXAPOD_SIM_STATUS";      // sim_status_t, sim
+inline constexpr const char* kSimSettings = "HEXAPOD_SIM_SETTINGS";  // sim_settings_t, sim
 // Raw ASCII token (not an LCM type) that `hexapod-log record` publishes when asked to stop
 // and waits to see in its log: everything published before it is then on disk.
 inline constexpr const char* kLoggerMark = "HEXAPOD_LOGGER_MARK";

@@ -12,6 +12,7 @@
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
 #include "hexapod/servo_status_t.hpp"
+#include "hexapod/sim_settings_t.hpp"
 #include "hexapod/sim_status_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
@@ -32,7 +33,8 @@ bool ForEachMessageType(F&& f) {
          f.template operator()<gps_t>(channels::kGps) ||
          f.template operator()<sim_truth_t>(channels::kSimTruth) ||
          f.template operator()<servo_status_t>(channels::kServoStatus) ||
-         f.template operator()<sim_status_t>(channels::kSimStatus);
+         f.template operator()<sim_status_t>(channels::kSimStatus) ||
+         f.template operator()<sim_settings_t>(channels::kSimSettings);
 }
 
 }  // namespace hexapod::bus

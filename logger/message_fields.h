@@ -214,6 +214,19 @@ void VisitFields(const sim_status_t& m, V& v) {
 }
 
 template <class V>
+void VisitFields(const sim_settings_t& m, V& v) {
+  v.Field("utime", m.utime);
+  v.Field("seq", m.seq);
+  v.Field("tick", m.tick);
+  v.Field("terrain_path", m.terrain_path);
+  v.Field("terrain_hash", m.terrain_hash);
+  v.Field("sim_config_path", m.sim_config_path);
+  v.Field("sim_config_hash", m.sim_config_hash);
+  v.Field("seed", m.seed);
+  v.Field("physics_rate_hz", m.physics_rate_hz);
+}
+
+template <class V>
 void VisitFields(const sim_truth_t& m, V& v) {
   v.Field("utime", m.utime);
   v.Field("seq", m.seq);

@@ -91,6 +91,7 @@ void LogSummarizer::Add(const Event& event) {
   }
   if (s.type_name.empty()) s.type_name = type;
   const DecodeResult result = DecodeAs(type, ev->data, ev->size, [&](const auto& msg) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(msg)>, sim_settings_t>) NoteWorld(msg);
     SequenceVisitor seq;
     VisitFields(msg, seq);
     if (seq.seq_field.empty()) return;
@@ -106,6 +107,24 @@ void LogSummarizer::Add(const Event& event) {
     }
   });
   if (result != DecodeResult::kOk) ++s.malformed;
+}
+
+void LogSummarizer::NoteWorld(const sim_settings_t& m) {
+  SimWorld w;
+  w.terrain_path = m.terrain_path;
+  w.terrain_hash = m.terrain_hash;
+  w.sim_config_path = m.sim_config_path;
+  w.sim_config_hash = m.sim_config_hash;
+  w.seed = m.seed;
+  if (out_.sim_world) {
+    const SimWorld& o = *out_.sim_world;
+    w.changes = o.changes;
+    if (o.terrain_path != w.terrain_path || o.terrain_hash != w.terrain_hash ||
+        o.sim_config_path != w.sim_config_path || o.sim_config_hash != w.sim_config_hash ||
+        o.seed != w.seed)
+      ++w.changes;
+  }
+  out_.sim_world = w;
 }
 
 LogSummary LogSummarizer::Finish() const {
@@ -193,6 +212,18 @@ std::string FormatSummary(const LogSummary& summary) {
               " malformed events (do not decode as " +
               (c.type_name.empty() ? TypeForChannel(c.channel) : c.type_name) + ")\n";
     }
+  }
+  if (const auto& w = summary.sim_world) {
+    std::snprintf(line, sizeof line,
+                  "sim world: terrain %s (hash %016" PRIx64 "), sim config %s (hash %016" PRIx64
+                  "), seed %" PRId64 "\n",
+                  w->terrain_path.empty() ? "flat" : w->terrain_path.c_str(),
+                  static_cast<uint64_t>(w->terrain_hash), w->sim_config_path.c_str(),
+                  static_cast<uint64_t>(w->sim_config_hash), w->seed);
+    text += line;
+    if (w->changes > 0)
+      text += "note: the sim settings changed " + std::to_string(w->changes) +
+              " times during the log (the last ones are shown)\n";
   }
   for (const ReadIssue& issue : summary.issues) text += "damaged: " + issue.what + "\n";
   return text;

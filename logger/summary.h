@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hexapod/sim_settings_t.hpp"
 #include "logger/log_event.h"
 
 namespace hexapod::logger {
@@ -32,6 +34,16 @@ struct ChannelSummary {
   int64_t out_of_order = 0;    // repeated or backwards sequence numbers (e.g. a restart)
 };
 
+/// The world a simulated run was in, from its HEXAPOD_SIM_SETTINGS (sim_settings_t).
+struct SimWorld {
+  std::string terrain_path;  // "" = the flat plane
+  int64_t terrain_hash = 0;  // FNV-1a 64 of the terrain file, 0 = flat
+  std::string sim_config_path;
+  int64_t sim_config_hash = 0;
+  int64_t seed = 0;
+  int64_t changes = 0;  // settings messages that differed from the one before (a restart)
+};
+
 struct LogSummary {
   std::string path;
   int64_t file_bytes = 0;
@@ -40,6 +52,7 @@ struct LogSummary {
   int64_t first_log_utime = 0;
   int64_t last_log_utime = 0;
   std::vector<ChannelSummary> channels;  // sorted by name, self test excluded
+  std::optional<SimWorld> sim_world;     // the last sim settings; none in a hardware log
   std::vector<ReadIssue> issues;         // damaged regions of the file
 };
 
@@ -60,6 +73,8 @@ class LogSummarizer {
   LogSummary Finish() const;
 
  private:
+  void NoteWorld(const sim_settings_t& m);
+
   LogSummary out_;
   std::map<std::string, internal::ChannelAccumulator> channels_;
 };

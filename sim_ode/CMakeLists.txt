@@ -5,9 +5,9 @@
 # hexapod-sim       the thin shell: flags, LCM, pacing / lockstep loop
 
 add_library(hexapod_sim_core STATIC sim_config.cpp servo.cpp body_snapshot.cpp sim_model.cpp simulator.cpp
-  summary.cpp)
+  summary.cpp terrain_geoms.cpp)
 target_include_directories(hexapod_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_sim_core PUBLIC hexapod_robot PkgConfig::ODE
+target_link_libraries(hexapod_sim_core PUBLIC hexapod_robot hexapod_terrain PkgConfig::ODE
   PRIVATE nlohmann_json::nlohmann_json)
 hexapod_data(DESTINATION sim COMPONENT sim FILES config/sim.toml)
 
@@ -28,6 +28,7 @@ install(TARGETS hexapod-sim COMPONENT sim)
 
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME sim_config_test SOURCES test/sim_config_test.cpp LIBS hexapod_sim_core)
+  hexapod_add_test(NAME terrain_sim_test SOURCES test/terrain_sim_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME servo_test SOURCES test/servo_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME sim_model_test SOURCES test/sim_model_test.cpp
     LIBS hexapod_sim_core nlohmann_json::nlohmann_json hexapod_test_support)

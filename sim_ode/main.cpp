@@ -22,6 +22,7 @@
 #include "sim_ode/sim_publisher.h"
 #include "sim_ode/simulator.h"
 #include "sim_ode/summary.h"
+#include "terrain/terrain.h"
 
 namespace hexapod::sim {
 namespace {
@@ -34,6 +35,14 @@ int Run(const Options& opt) {
   if (opt.stepper == "step") config.stepper = Stepper::kStep;
   if (opt.stepper == "quickstep") config.stepper = Stepper::kQuickStep;
   const StartPose start = ParseStartPose(opt.start);
+  const Terrain terrain = opt.terrain.empty() ? Terrain{} : LoadTerrain(opt.terrain);
+  sim_settings_t settings{};
+  settings.terrain_path = opt.terrain;
+  settings.terrain_hash = opt.terrain.empty() ? 0 : FileHash(opt.terrain);
+  settings.sim_config_path = opt.sim_config;
+  settings.sim_config_hash = FileHash(opt.sim_config);
+  settings.seed = static_cast<int64_t>(config.seed);
+  settings.physics_rate_hz = config.physics_rate_hz;
   // --fail-leg: leg 0 = none.
   const LegFailure fail_leg = opt.fail_leg.empty() ? LegFailure{} : ParseFailLeg(opt.fail_leg);
   // Lockstep runs as fast as the controller answers unless a speed is asked for.
@@ -55,16 +64,22 @@ int Run(const Options& opt) {
   SimPublisher publisher(*lcm, ch);
   bus::InstallStopHandlers();
 
-  Simulator sim(robot, config, start);
+  Simulator sim(robot, config, start, terrain);
   RunInfo run;
-  if (!opt.quiet)
+  if (!opt.quiet) {
     std::fputs(StartLine(sim, config, opt.start, opt.lockstep, speed).c_str(), stderr);
+    if (!terrain.flat())
+      std::fprintf(stderr, "hexapod-sim: terrain %s (hash %016llx): %s\n", opt.terrain.c_str(),
+                   static_cast<unsigned long long>(settings.terrain_hash),
+                   TerrainText(terrain).c_str());
+  }
   const int64_t status_every = std::max<int64_t>(1, std::llround(robot.gait.control_rate_hz));
 
   const int64_t t0 = bus::MonotonicMicros();
   auto done = [&] {
     return bus::StopRequested() || (opt.duration_s > 0 && sim.time_s() >= opt.duration_s - 1e-9);
   };
+  publisher.PublishSettings(sim, settings);
   publisher.Publish(sim.observation());
   while (!done()) {
     if (fail_leg.leg > 0 && !sim.leg_failed(fail_leg.leg - 1) &&
@@ -105,7 +120,10 @@ int Run(const Options& opt) {
     run.commands_received = commands.received() + commands.undecodable();
     run.refused = gate.rejects();
     run.controller_takeovers = gate.takeovers();
-    if (sim.tick() % status_every == 0) publisher.PublishStatus(sim, run, gate);
+    if (sim.tick() % status_every == 0) {
+      publisher.PublishStatus(sim, run, gate);
+      publisher.PublishSettings(sim, settings);
+    }
   }
   run.wall_time_s = static_cast<double>(bus::MonotonicMicros() - t0) * 1e-6;
   run.commands_received = commands.received() + commands.undecodable();

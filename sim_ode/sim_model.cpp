@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "sim_ode/body_snapshot.h"
+#include "sim_ode/terrain_geoms.h"
 
 namespace hexapod::sim {
 namespace {
@@ -92,7 +93,7 @@ struct OdeModel::Impl {
   SimConfig config;
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
-  dGeomID ground = nullptr;
+  std::unique_ptr<TerrainGeoms> ground;  // the plane z = 0 unless a terrain is given
   dJointGroupID contact_group = nullptr;
   dBodyID body = nullptr;
   std::array<std::array<dBodyID, 3>, kNumLegs> links{};
@@ -140,7 +141,7 @@ struct OdeModel::Impl {
 };
 
 OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const Pose& body_pose,
-                   const PerJoint& q)
+                   const PerJoint& q, const Terrain& terrain)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.robot = robot;
@@ -154,7 +155,7 @@ OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const
   dWorldSetQuickStepW(m.world, config.quickstep_sor);
   dWorldSetAutoDisableFlag(m.world, config.auto_disable ? 1 : 0);
   m.space = dSimpleSpaceCreate(nullptr);
-  m.ground = dCreatePlane(nullptr, 0, 0, 1, 0);  // not in the space: collided explicitly
+  m.ground = std::make_unique<TerrainGeoms>(terrain);  // not in the space: collided explicitly
   m.contact_group = dJointGroupCreate(0);
 
   // Body: cylinder about the centre frame, mass and principal inertia from the description.
@@ -228,8 +229,13 @@ OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const
       m.motors[JointIndex(leg, i)] = motor;
     }
   }
-  const size_t max_points = m.geoms.size() * static_cast<size_t>(config.max_contacts);
-  m.contact_buffer.resize(static_cast<size_t>(config.max_contacts));
+  // Per robot geom: max_contacts with the plane and with each of up to kMaxTerrainPairs
+  // terrain geoms (a foot on the corner of four rough cells touches four).
+  constexpr int kMaxTerrainPairs = 8;
+  const size_t per_geom = static_cast<size_t>(config.max_contacts) *
+                          (1 + static_cast<size_t>(std::min(m.ground->size(), kMaxTerrainPairs)));
+  const size_t max_points = m.geoms.size() * per_geom;
+  m.contact_buffer.resize(per_geom);
   m.contact_feedback.resize(max_points);
   m.contact_leg.resize(max_points);
   std::vector<dBodyID> bodies = {m.body};
@@ -242,7 +248,7 @@ OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const
 OdeModel::~OdeModel() {
   Impl& m = *impl_;
   dJointGroupDestroy(m.contact_group);
-  dGeomDestroy(m.ground);
+  m.ground.reset();
   dSpaceDestroy(m.space);  // destroys the geoms in it
   dWorldDestroy(m.world);  // destroys bodies and joints
   dCloseODE();
@@ -318,8 +324,8 @@ void OdeModel::CollideAndStep(double dt) {
     surface.bounce_vel = 0.01;
   }
   for (const Impl::GeomInfo& info : m.geoms) {
-    const int n = dCollide(info.geom, m.ground, m.config.max_contacts, &m.contact_buffer[0].geom,
-                           sizeof(dContact));
+    const int n = m.ground->Collide(info.geom, m.config.max_contacts, m.contact_buffer.data(),
+                                    static_cast<int>(m.contact_buffer.size()));
     for (int i = 0; i < n; ++i) {
       dContact& c = m.contact_buffer[i];
       c.surface = surface;

@@ -22,7 +22,8 @@
 // has it): the model is assembled at all-zero angles, the hinges are created there, and then
 // every link is moved to the start pose.
 //
-// Contacts: the ground is the plane z = 0 of the world. Every geom of the robot touches it
+// Contacts: the ground is the plane z = 0 of the world, or the terrain given (boxes, a
+// slope, rough ground: terrain/terrain.h). Every geom of the robot touches it
 // (not each other), with Coulomb friction ground.friction (ODE's friction pyramid scaled by
 // the normal force), restitution ground.restitution, and a spring-damper softness from the
 // sim config. Contact forces on the feet are read back through dJointFeedback.
@@ -37,6 +38,7 @@
 #include "robot_model/joint_command.h"
 #include "robot_model/kinematics.h"
 #include "sim_ode/sim_config.h"
+#include "terrain/terrain.h"
 
 namespace hexapod::sim {
 
@@ -73,9 +75,10 @@ LegGeometry ComputeLegGeometry(const RobotDescription& robot, int leg, const Joi
 /// process; they must be used from one thread at a time.
 class OdeModel {
  public:
-  /// Builds the robot with its body at `body_pose` (world) and joints at `q`.
+  /// Builds the robot with its body at `body_pose` (world) and joints at `q`, on `terrain`
+  /// (sim_ode/terrain_geoms.h; the default is the plane z = 0).
   OdeModel(const RobotDescription& robot, const SimConfig& config, const Pose& body_pose,
-           const PerJoint& q);
+           const PerJoint& q, const Terrain& terrain = {});
   ~OdeModel();
   OdeModel(const OdeModel&) = delete;
   OdeModel& operator=(const OdeModel&) = delete;

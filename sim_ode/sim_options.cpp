@@ -23,6 +23,9 @@ void AddSimFlags(CLI::App& app, Options* opt) {
   app.add_option("--sim-config", opt->sim_config,
                  "Simulator parameters: physics, contacts, sensor noise, seed (TOML)")
       ->capture_default_str();
+  app.add_option("--terrain", opt->terrain,
+                 "Terrain file (TOML: boxes, slope, rough ground; sim_ode/README.md); default: the "
+                 "flat plane z = 0");
   bus::AddBusFlags(app, &opt->bus);
   bus::AddAuthFlags(app, &opt->bus);
   bus::AddTakeoverFlag(app, &opt->bus);

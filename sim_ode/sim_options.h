@@ -16,6 +16,7 @@ namespace hexapod::sim {
 struct Options {
   std::string config = DefaultConfigPath();
   std::string sim_config = DefaultSimConfigPath();
+  std::string terrain;  // "" = the flat plane z = 0
   bus::BusFlags bus;
   std::optional<double> speed;
   bool lockstep = false;

@@ -24,4 +24,10 @@ void SimPublisher::PublishStatus(const Simulator& sim, const RunInfo& run,
   status_.Publish(s);
 }
 
+void SimPublisher::PublishSettings(const Simulator& sim, sim_settings_t settings) {
+  settings.utime = SimMicros(sim.time_s());
+  settings.tick = sim.tick();
+  settings_.Publish(std::move(settings));
+}
+
 }  // namespace hexapod::sim

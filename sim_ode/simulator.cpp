@@ -21,8 +21,37 @@ StartPose ParseStartPose(const std::string& name) {
   throw ConfigError("start pose must be \"home\" or \"rest\", got \"" + name + "\"");
 }
 
-Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, StartPose start)
-    : robot_(robot), config_(config), rng_(config.seed) {
+Pose StartBodyPose(const RobotDescription& robot, const PerJoint& q, double heading_rad,
+                   const Terrain& terrain) {
+  const double height = StandingHeight(robot, q);
+  const Eigen::Quaterniond heading(Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()));
+  Pose body;
+  if (terrain.flat()) {
+    body.position = Eigen::Vector3d(0, 0, height);
+    body.orientation = heading;
+    return body;
+  }
+  const Eigen::Vector3d normal = BaseNormal(terrain);
+  body.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normal) * heading;
+  body.position = normal * height;  // the base plane passes through the origin
+  // The feet on the base plane; lifted until the highest box or bump under one is below it.
+  const auto plane = [&](const Eigen::Vector3d& p) {
+    return terrain.slope ? -(normal.x() * p.x() + normal.y() * p.y()) / normal.z() : 0.0;
+  };
+  double lift = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const JointVector ql(q[JointIndex(leg, 0)], q[JointIndex(leg, 1)], q[JointIndex(leg, 2)]);
+    const Eigen::Vector3d foot =
+        body.position + body.orientation * internal::ComputeLegGeometry(robot, leg, ql).foot;
+    lift = std::max(lift, TerrainHeight(terrain, foot.x(), foot.y()) - plane(foot));
+  }
+  body.position.z() += lift;
+  return body;
+}
+
+Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, StartPose start,
+                     const Terrain& terrain)
+    : robot_(robot), config_(config), terrain_(terrain), rng_(config.seed) {
   for (int j = 0; j < 3; ++j) servo_[j] = ServoParams::FromDescription(robot, j);
   period_s_ = 1.0 / robot.gait.control_rate_hz;
   steps_per_period_ = PhysicsStepsPerControlPeriod(robot, config);
@@ -32,12 +61,9 @@ Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, Sta
   start_q_ = UniformPose(start == StartPose::kHome ? robot.home_rad : robot.rest_rad);
   for (int i = 0; i < kNumJoints; ++i) goal_[i] = ServoGoal(start_q_[i], servo_[i % 3], nullptr);
 
-  Pose body;
-  body.position = Eigen::Vector3d(0, 0, StandingHeight(robot, start_q_));
-  body.orientation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(config.start_heading_rad, Eigen::Vector3d::UnitZ()));
+  const Pose body = StartBodyPose(robot, start_q_, config.start_heading_rad, terrain);
   start_position_ = body.position;
-  model_ = std::make_unique<OdeModel>(robot, config, body, start_q_);
+  model_ = std::make_unique<OdeModel>(robot, config, body, start_q_, terrain);
 
   last_yaw_ = RollPitchYaw(body.orientation)[2];
   stats_.min_height_m = stats_.max_height_m = body.position.z();

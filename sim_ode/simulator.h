@@ -31,6 +31,12 @@ enum class StartPose { kHome, kRest };
 /// Parses "home" or "rest"; throws ConfigError otherwise.
 StartPose ParseStartPose(const std::string& name);
 
+/// Where the body starts for joints `q` and heading `heading_rad`: on flat ground at
+/// StandingHeight above the origin, level; on a slope tilted with it, the feet on it; then
+/// raised by the most any foot's ground (a box, a rough bump) stands above the base plane.
+Pose StartBodyPose(const RobotDescription& robot, const PerJoint& q, double heading_rad,
+                   const Terrain& terrain);
+
 enum class CommandResult {
   kApplied,         // every goal within the limits
   kAppliedClamped,  // applied, some goals clamped onto the limits (by at most 1e-9 rad)
@@ -105,8 +111,11 @@ struct Statistics {
 
 class Simulator {
  public:
+  /// On `terrain` (default: the plane z = 0) the robot starts above the world origin with its
+  /// body parallel to the base ground (the slope), raised until no foot is inside a box or the
+  /// rough ground (StartBodyPose).
   Simulator(const RobotDescription& robot, const SimConfig& config,
-            StartPose start = StartPose::kHome);
+            StartPose start = StartPose::kHome, const Terrain& terrain = {});
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -135,6 +144,7 @@ class Simulator {
   const Statistics& statistics() const { return stats_; }
   const PerJoint& goals() const { return goal_; }
   const PerJoint& start_pose() const { return start_q_; }
+  const Terrain& terrain() const { return terrain_; }
 
   /// The ODE model, for tests (e.g. holding the body fixed).
   OdeModel& model() { return *model_; }
@@ -146,6 +156,7 @@ class Simulator {
 
   RobotDescription robot_;
   SimConfig config_;
+  Terrain terrain_;
   std::array<ServoParams, 3> servo_{};
   double period_s_ = 0;
   int steps_per_period_ = 1;

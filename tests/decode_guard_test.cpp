@@ -168,6 +168,7 @@ TEST(DecodeGuardTest, EveryWindowAtEveryBoundaryIsRejectedOrDecodesExactly) {
   ExpectBoundariesSafe<sim_truth_t>();
   ExpectBoundariesSafe<servo_status_t>();
   ExpectBoundariesSafe<sim_status_t>();
+  ExpectBoundariesSafe<sim_settings_t>();
   ExpectBoundariesSafe<hexapod_test::probe_t>();
 }
 

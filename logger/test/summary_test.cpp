@@ -8,6 +8,7 @@
 #include "bus/channels.h"
 #include "hexapod/gait_config_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
+#include "hexapod/sim_settings_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "logger/log_files.h"
 #include "logger/test/log_test_util.h"
@@ -120,6 +121,43 @@ TEST(SummaryTest, PeriodicMessagesSingleEventsAndTheStopMarkerRaiseNoFalseAlarm)
   std::string mark_line = text.substr(text.find(channels::kLoggerMark));
   mark_line = mark_line.substr(0, mark_line.find('\n'));
   EXPECT_NE(mark_line.find(" - "), std::string::npos) << "no rate for the marker: " << mark_line;
+}
+
+TEST(SummaryTest, ShowsTheSimulatedWorld) {
+  testing::TempDir dir;
+  sim_settings_t m{};
+  m.terrain_path = "missions/terrain/step.toml";
+  m.terrain_hash = 0x0123456789abcdefll;
+  m.sim_config_path = "sim.toml";
+  m.sim_config_hash = -1;
+  m.seed = 7;
+  std::vector<testing::RawEvent> events = {testing::Encode(1, channels::kSimSettings, m),
+                                           testing::Encode(2, channels::kSimSettings, m)};
+  testing::WriteLog(dir.File("w.lcmlog"), events);
+  const LogSummary s = Summarize(dir.File("w.lcmlog"));
+  ASSERT_TRUE(s.sim_world);
+  EXPECT_EQ(s.sim_world->terrain_hash, m.terrain_hash);
+  EXPECT_EQ(s.sim_world->changes, 0);
+  EXPECT_NE(FormatSummary(s).find("sim world: terrain missions/terrain/step.toml (hash "
+                                  "0123456789abcdef), sim config sim.toml (hash "
+                                  "ffffffffffffffff), seed 7\n"),
+            std::string::npos)
+      << FormatSummary(s);
+
+  m.terrain_path = "";
+  m.terrain_hash = 0;
+  events.push_back(testing::Encode(3, channels::kSimSettings, m));
+  testing::WriteLog(dir.File("x.lcmlog"), events);
+  const LogSummary flat = Summarize(dir.File("x.lcmlog"));
+  EXPECT_EQ(flat.sim_world->changes, 1);
+  EXPECT_NE(FormatSummary(flat).find("sim world: terrain flat (hash 0000000000000000)"),
+            std::string::npos);
+  EXPECT_NE(FormatSummary(flat).find("changed 1 times"), std::string::npos);
+
+  // A log without the simulator has no world line.
+  testing::WriteLog(dir.File("y.lcmlog"), {testing::Encode(1, channels::kJointCmd, joint_cmd_t{})});
+  EXPECT_FALSE(Summarize(dir.File("y.lcmlog")).sim_world);
+  EXPECT_EQ(FormatSummary(Summarize(dir.File("y.lcmlog"))).find("sim world"), std::string::npos);
 }
 
 TEST(SummaryTest, MalformedEventsAndDamageAreReported) {

@@ -105,4 +105,16 @@ sim_status_t Sample() {
   m.reject_count = {1, 2};
   return m;
 }
+template <>
+sim_settings_t Sample() {
+  sim_settings_t m{};
+  m.tick = 100;
+  m.terrain_path = "missions/terrain/step.toml";
+  m.terrain_hash = 0x1234567890abcdefll;
+  m.sim_config_path = "sim.toml";
+  m.sim_config_hash = -5;
+  m.seed = 1;
+  m.physics_rate_hz = 1000;
+  return m;
+}
 }  // namespace hexapod::test
