@@ -5,8 +5,8 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 # Pure core: state fed by decoded messages, scene, camera, overlay, keys, kinematic previews.
 add_library(hexapod_viewer_core STATIC
-  viewer_state.cpp scene.cpp camera.cpp overlay.cpp controls.cpp preview.cpp)
-target_link_libraries(hexapod_viewer_core PUBLIC hexapod_robot hexapod_lcmtypes)
+  viewer_state.cpp scene.cpp camera.cpp overlay.cpp controls.cpp preview.cpp terrain_mesh.cpp)
+target_link_libraries(hexapod_viewer_core PUBLIC hexapod_robot hexapod_terrain hexapod_lcmtypes)
 
 # PNG files (libpng) and image measures, for screenshots and their tests.
 add_library(hexapod_viewer_image STATIC image.cpp)
@@ -25,6 +25,7 @@ target_link_libraries(hexapod-pose-cmd PRIVATE hexapod_viewer_core hexapod_bus C
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME viewer_state_test SOURCES test/viewer_state_test.cpp LIBS hexapod_viewer_core)
   hexapod_add_test(NAME scene_test SOURCES test/scene_test.cpp LIBS hexapod_viewer_core)
+  hexapod_add_test(NAME terrain_mesh_test SOURCES test/terrain_mesh_test.cpp LIBS hexapod_viewer_core)
   hexapod_add_test(NAME camera_test SOURCES test/camera_test.cpp LIBS hexapod_viewer_core)
   hexapod_add_test(NAME overlay_test SOURCES test/overlay_test.cpp LIBS hexapod_viewer_core)
   hexapod_add_test(NAME controls_test SOURCES test/controls_test.cpp LIBS hexapod_viewer_core)

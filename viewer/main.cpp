@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   hexapod::bus::AddLcmUrlFlag(app, &opt.lcm_url);
   hexapod::bus::AddRobotFlag(app, &opt.robot);
   app.add_option("--config", config, "robot description (TOML)")->capture_default_str();
+  std::string terrain;
+  app.add_option("--terrain", terrain,
+                 "terrain file to draw (TOML, as hexapod-sim --terrain; default: flat ground)");
   auto* shot = app.add_option("--screenshot", opt.screenshot,
                               "render off-screen after --after seconds, write this PNG and exit");
   app.add_option("--after", opt.after_s, "seconds to listen before the screenshot")
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
   hexapod::RobotDescription robot;
   try {
     robot = hexapod::LoadRobotDescription(config);
+    if (!terrain.empty()) opt.terrain = hexapod::LoadTerrain(terrain);
   } catch (const hexapod::ConfigError& e) {
     std::cerr << "hexapod-view: " << e.what() << "\n";
     return 2;

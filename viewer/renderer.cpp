@@ -52,6 +52,7 @@ Renderer::Renderer(const std::string& font_path, int font_px) {
 
 Renderer::~Renderer() {
   text_.reset();
+  if (terrain_list_) glDeleteLists(terrain_list_, 1);
   if (lists_) glDeleteLists(lists_, 2);
   if (quadric_) gluDeleteQuadric(quadric_);
 }
@@ -93,6 +94,33 @@ void Renderer::Capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, doubl
   glPopMatrix();
 }
 
+void Renderer::SetTerrain(const Terrain& terrain) {
+  terrain_ = terrain;
+  if (terrain_list_) glDeleteLists(terrain_list_, 1);
+  terrain_list_ = 0;
+  const std::vector<TerrainTriangle> mesh = TerrainMesh(terrain);
+  if (mesh.empty()) return;
+  terrain_list_ = glGenLists(1);
+  glNewList(terrain_list_, GL_COMPILE);
+  glBegin(GL_TRIANGLES);
+  for (const TerrainTriangle& t : mesh) {
+    SetColour(t.colour);
+    glNormal3d(t.normal.x(), t.normal.y(), t.normal.z());
+    for (const Eigen::Vector3d& v : t.vertex) glVertex3d(v.x(), v.y(), v.z());
+  }
+  glEnd();
+  glEndList();
+}
+
+void Renderer::DrawTerrain() {
+  if (!terrain_list_) return;
+  // Drawn over the ground with a small depth offset: the rough patch's border lies on z = 0.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1.0f, -1.0f);
+  glCallList(terrain_list_);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
 void Renderer::DrawBackground() {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -113,6 +141,8 @@ void Renderer::DrawBackground() {
 void Renderer::DrawGround(const Eigen::Vector3d& focus) {
   const double cx = std::round(focus.x()), cy = std::round(focus.y());
   const double half = 8.0;
+  glPushMatrix();
+  glMultMatrixd(GroundShear(terrain_).data());  // onto the slope, if any
   glDisable(GL_LIGHTING);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
@@ -160,6 +190,7 @@ void Renderer::DrawGround(const Eigen::Vector3d& focus) {
   glEnd();
   glLineWidth(1.0f);
   glDisable(GL_BLEND);
+  glPopMatrix();
 }
 
 void Renderer::DrawRobot(const RobotFigure& f, bool shadow) {
@@ -213,7 +244,7 @@ void Renderer::DrawContacts(const std::vector<ContactMarker>& contacts) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   for (const ContactMarker& m : contacts) {
     glPushMatrix();
-    glTranslated(m.foot.x(), m.foot.y(), 0.0015);
+    glTranslated(m.foot.x(), m.foot.y(), TerrainHeight(terrain_, m.foot.x(), m.foot.y()) + 0.0015);
     if (m.contact) {
       glColor4f(0.10f, 0.75f, 0.25f, 0.85f);
       gluDisk(quadric_, 0.0, 0.022, 32, 1);
@@ -295,7 +326,28 @@ void Renderer::Draw(const Scene& scene, const OrbitCamera& camera, const Overlay
   glFogf(GL_FOG_START, static_cast<float>(camera.distance() + 1.5));
   glFogf(GL_FOG_END, static_cast<float>(camera.distance() + 7.0));
   glFogfv(GL_FOG_COLOR, kSkyBottom);
+  if (terrain_.rough) {
+    // The ground has a hole where the rough patch is (its dips go below z = 0): mark the
+    // patch's rectangle in the stencil and draw the ground grid only outside it.
+    const Heightfield& h = terrain_.rough_ground;
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    glBegin(GL_QUADS);
+    glVertex3d(h.x0, h.y0, 0);
+    glVertex3d(h.x1(), h.y0, 0);
+    glVertex3d(h.x1(), h.y1(), 0);
+    glVertex3d(h.x0, h.y1(), 0);
+    glEnd();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  }
   DrawGround(scene.focus);
+  glDisable(GL_STENCIL_TEST);
 
   // Planar shadows of the solid robots, each pixel darkened once (stencil).
   glEnable(GL_STENCIL_TEST);
@@ -339,6 +391,7 @@ void Renderer::Draw(const Scene& scene, const OrbitCamera& camera, const Overlay
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24.0f);
+  DrawTerrain();
   for (const RobotFigure& f : scene.robots) {
     if (!f.ghost) DrawRobot(f, false);
   }

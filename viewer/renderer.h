@@ -1,6 +1,7 @@
 #pragma once
 
-// OpenGL drawing of a Scene: sky, ground grid, planar shadows, the robots (solid, then the
+// OpenGL drawing of a Scene: sky, ground grid (tilted onto a slope), the terrain's boxes and
+// rough ground, planar shadows, the robots (solid, then the
 // translucent command ghost), foot contacts and the text overlay. Uses the fixed-function
 // pipeline (OpenGL 2.1 or a compatibility profile) and GLU quadrics; off-screen rendering for
 // screenshots uses framebuffer objects (OpenGL 3.0). Needs a current context.
@@ -13,6 +14,7 @@
 #include "viewer/image.h"
 #include "viewer/overlay.h"
 #include "viewer/scene.h"
+#include "viewer/terrain_mesh.h"
 
 typedef struct GLUquadric GLUquadric;
 
@@ -45,6 +47,9 @@ class Renderer {
   Image RenderToImage(const Scene& scene, const OrbitCamera& camera, const OverlayText& text,
                       int width, int height);
 
+  /// The ground to draw from now on (terrain/terrain.h); the default is the plane z = 0.
+  void SetTerrain(const Terrain& terrain);
+
   const std::string& text_error() const { return text_error_; }
   /// "vendor / renderer / version" of the current context.
   static std::string GlInfo();
@@ -53,6 +58,7 @@ class Renderer {
   void DrawBackground();
   void DrawGround(const Eigen::Vector3d& focus);
   void DrawRobot(const RobotFigure& figure, bool shadow);
+  void DrawTerrain();
   void DrawContacts(const std::vector<ContactMarker>& contacts);
   void DrawOverlay(const OverlayText& text, int width, int height);
   void Capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius);
@@ -60,6 +66,8 @@ class Renderer {
 
   GLUquadric* quadric_ = nullptr;
   unsigned lists_ = 0;  // display lists: unit sphere, unit cylinder
+  Terrain terrain_;
+  unsigned terrain_list_ = 0;  // display list of TerrainMesh(terrain_), 0 = none
   std::unique_ptr<TextRenderer> text_;
   std::string text_error_;
 };

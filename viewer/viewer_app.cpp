@@ -104,6 +104,7 @@ int RunViewer(const ViewerOptions& opt, const RobotDescription& robot) {
   SdlWindow sdl;
   if (!OpenWindow(opt, &sdl)) return 1;
   Renderer renderer(opt.font, opt.font_px);
+  renderer.SetTerrain(opt.terrain);
   if (!renderer.text_error().empty()) {
     std::cerr << "hexapod-view: overlay text off: " << renderer.text_error() << "\n";
   }

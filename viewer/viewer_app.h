@@ -6,6 +6,7 @@
 #include <string>
 
 #include "robot_model/description.h"
+#include "terrain/terrain.h"
 #include "viewer/camera.h"
 
 namespace hexapod::viewer {
@@ -28,6 +29,7 @@ struct ViewerOptions {
   bool ghost = true;
   bool contacts = true;
   bool twin_side_by_side = true;
+  Terrain terrain;  // --terrain: drawn under the robot (default: the plane z = 0)
 };
 
 /// Runs the viewer until the window is closed, q/Escape, SIGINT/SIGTERM, or the screenshot

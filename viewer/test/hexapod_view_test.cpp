@@ -193,6 +193,62 @@ TEST(HexapodViewTest, BadConfigFailsNamingTheKey) {
   EXPECT_NE(r.err.find("L1"), std::string::npos) << r.err;
 }
 
+TEST(HexapodViewTest, BadTerrainFailsNamingFileKeyAndValue) {
+  const std::string path = (TempDir() / "bad_terrain.toml").string();
+  std::ofstream(path) << "[[box]]\ncenter = [0, 0, 0]\nsize = [1, -2, 1]\n";
+  const hexapod::test::RunResult r =
+      RunProcess({kView, "--terrain", path, "--screenshot", "x.png"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(path + ": key 'box[0].size': element 1 must be > 0, got -2"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(HexapodViewTest, TerrainIsDrawn) {
+  // The same preview on flat ground, before a step, before rough ground and on a slope: the
+  // terrain changes the picture, and the step's wood colour appears.
+  Xvfb x;
+  ASSERT_FALSE(x.display().empty());
+  auto shot = [&](const std::string& name, const std::string& terrain) {
+    const std::string path = (TempDir() / (name + ".png")).string();
+    // From above the robot's back, looking along +x: the courses start ahead of it.
+    std::vector<std::string> argv = {
+        kView,         "--preview",    "home",       "--screenshot", path,        "--after",
+        "0",           "--no-overlay", "--width",    "320",          "--height",  "240",
+        "--elevation", "55",           "--distance", "2.2",          "--azimuth", "-120"};
+    if (!terrain.empty()) {
+      argv.push_back("--terrain");
+      argv.push_back(std::string(HEXAPOD_SOURCE_DIR) + "/missions/terrain/" + terrain);
+    }
+    const hexapod::test::RunResult r =
+        RunProcess(argv, {"DISPLAY=" + x.display(), kNoThirdPartyLeaks});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return ReadPng(path);
+  };
+  const Image flat = shot("flat", ""), step = shot("step", "step.toml");
+  const Image rough = shot("rough", "rough.toml"), slope = shot("slope", "slope.toml");
+  // Wood: red well above blue, as the box colour (0.62, 0.52, 0.40) lit.
+  auto wood = [](const Image& im) {
+    int n = 0;
+    for (int y = 0; y < im.height; ++y) {
+      for (int x = 0; x < im.width; ++x) {
+        const uint8_t* p = im.Pixel(x, y);
+        if (p[0] > p[2] + 40 && p[1] > p[2] + 15) ++n;
+      }
+    }
+    return n;
+  };
+  std::cout << "differing from flat: step " << FractionDiffering(step, flat, 24) << ", rough "
+            << FractionDiffering(rough, flat, 24) << ", slope "
+            << FractionDiffering(slope, flat, 24) << "; wood pixels: flat " << wood(flat)
+            << ", step " << wood(step) << "\n";
+  EXPECT_GT(FractionDiffering(step, flat, 24), 0.02);
+  EXPECT_GT(FractionDiffering(rough, flat, 24), 0.02);
+  EXPECT_GT(FractionDiffering(slope, flat, 24), 0.02);
+  EXPECT_GT(wood(step), 200);
+  EXPECT_LT(wood(flat), 20);
+}
+
 TEST(HexapodViewTest, ScreenshotShowsThePublishedPoseAndFollowsIt) {
   Xvfb x;
   ASSERT_FALSE(x.display().empty()) << "Xvfb did not start (scripts/install-deps.sh installs it)";
