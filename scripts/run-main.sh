@@ -7,25 +7,35 @@
 #                                   plugged in, in which case you drive it live (Ctrl-C ends)
 #   scripts/run-main.sh --mission [FILE]   always the scripted mission (FILE: another script)
 #   scripts/run-main.sh --gamepad   always live from the gamepad
+#   ... --terrain FILE              on that terrain (missions/terrain/*.toml), e.g.
+#   scripts/run-main.sh --mission missions/terrain/step.txt --terrain missions/terrain/step.toml
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
 mode=auto
 script="$root/missions/demo.txt"
-case "${1:-}" in
-  --mission) mode=mission; [ -n "${2:-}" ] && script=$(realpath "$2") ;;
-  --gamepad) mode=gamepad ;;
-  "") ;;
-  *) echo "usage: scripts/run-main.sh [--mission [FILE] | --gamepad]" >&2; exit 2 ;;
-esac
+terrain=""
+args=("$@")
+usage="usage: scripts/run-main.sh [--mission [FILE] | --gamepad] [--terrain FILE]"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --mission) mode=mission
+      if [ -n "${2:-}" ] && [ "${2#--}" = "$2" ]; then script=$(realpath "$2"); shift; fi ;;
+    --gamepad) mode=gamepad ;;
+    --terrain) [ -n "${2:-}" ] || { echo "$usage" >&2; exit 2; }
+      terrain=$(realpath "$2"); shift ;;
+    *) echo "$usage" >&2; exit 2 ;;
+  esac
+  shift
+done
 
 if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   bash scripts/install-deps.sh
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build -j "$(nproc)"
   export HEXAPOD_IN_NETNS=1
-  exec tools/netns-run "$0" "$@"
+  exec tools/netns-run "$0" "${args[@]}"
 fi
 
 bin="$root/build/bin"
@@ -42,11 +52,11 @@ mkdir -p "$out"
 echo "main job: $mode run, output in $out"
 if [ "$mode" = gamepad ]; then
   echo "driving live: see teleop/README.md for the controls; Ctrl-C ends the run"
-  "$bin/hexapod-launch" sim --var log_dir="$out" 2>&1 | tee "$out/launch.log" || true
+  "$bin/hexapod-launch" sim --var log_dir="$out" --var terrain="$terrain" 2>&1 | tee "$out/launch.log" || true
   log=$(ls -t "$out"/*.lcmlog | head -1)
 else
   # The whole launch output goes to launch.log, its progress lines also to the terminal.
-  if ! "$bin/hexapod-launch" sim-mission --var script="$script" --var log_dir="$out" \
+  if ! "$bin/hexapod-launch" sim-mission --var script="$script" --var log_dir="$out" --var terrain="$terrain" \
       --var summary="$out/sim-summary.json" 2>&1 | tee "$out/launch.log" |
     { grep --line-buffered '^\[progress\] t ' | sed -u 's/^\[progress\] /  /' || true; }; then
     tail -40 "$out/launch.log"; echo "main job: the launch failed (log above, all of it in $out/launch.log)"; exit 1
