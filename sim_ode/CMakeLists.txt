@@ -29,6 +29,9 @@ install(TARGETS hexapod-sim COMPONENT sim)
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME sim_config_test SOURCES test/sim_config_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME terrain_sim_test SOURCES test/terrain_sim_test.cpp LIBS hexapod_sim_core)
+  # The controller walks the simulator over the courses of missions/terrain, in one process.
+  hexapod_add_test(NAME terrain_walking_test SOURCES test/terrain_walking_test.cpp
+    LIBS hexapod_sim_lcm hexapod_controller_lcm)
   hexapod_add_test(NAME servo_test SOURCES test/servo_test.cpp LIBS hexapod_sim_core)
   hexapod_add_test(NAME sim_model_test SOURCES test/sim_model_test.cpp
     LIBS hexapod_sim_core nlohmann_json::nlohmann_json hexapod_test_support)
