@@ -84,7 +84,7 @@ Terrain LoadTerrain(const std::string& path);
 std::string_view RoughShapeName(RoughShape shape);
 
 /// The terrain in a few words: "2 boxes, slope pitch 10 deg roll 0 deg, rough +-0.015 m in
-/// 0.05 m cells over x [0.3, 3] y [-1, 1] m (heightfield, seed 1)"; "flat" for none.
+/// 0.05 m cells over x [0.3, 3] y [-1, 1] m (mesh, seed 1)"; "flat" for none.
 std::string TerrainText(const Terrain& terrain);
 
 /// Height of the highest surface under (x, y): the base ground (plane, slope or rough patch)

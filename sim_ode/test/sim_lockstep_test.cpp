@@ -1,6 +1,7 @@
 // Tests sim_ode/main.cpp end to end over real udpm, inside the test's private network
 // namespace: the lockstep exchange with a stand-in controller, the timeout when the
-// controller is silent, stale answers, bit-identical runs, and the --summary JSON.
+// controller is silent, stale answers, bit-identical runs, the --summary JSON, and the
+// settings it publishes (the terrain's hash).
 
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -22,6 +23,7 @@
 #include "hexapod/gait_status_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
+#include "hexapod/sim_settings_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
 #include "hexapod/teleop_cmd_t.hpp"
 #include "robot_model/description.h"
@@ -57,6 +59,7 @@ struct Controller {
   lcm::LCM* lcm = nullptr;
   std::vector<hexapod::joint_state_t> states;
   std::vector<std::vector<uint8_t>> truths;  // raw SIM_TRUTH bytes, in order
+  std::vector<hexapod::sim_settings_t> settings;
   hexapod::RobotDescription robot = hexapod::LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -82,6 +85,11 @@ struct Controller {
     for (int i = 0; i < hexapod::kNumJoints; ++i) cmd.position[i] = robot.home_rad[i % 3];
     lcm->publish(hexapod::channels::kJointCmd, &cmd);
   }
+  void OnSettings(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    hexapod::sim_settings_t s;
+    if (hexapod::bus::SafeDecode(rbuf, &s) == hexapod::bus::DecodeStatus::kOk)
+      settings.push_back(s);
+  }
   void OnTruth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     const auto* p = static_cast<const uint8_t*>(rbuf->data);
     truths.emplace_back(p, p + rbuf->data_size);
@@ -94,6 +102,7 @@ nlohmann::json RunSim(Controller& c, std::vector<std::string> args, const std::s
   c.lcm = lcm.get();
   lcm->subscribe(hexapod::channels::kJointState, &Controller::OnState, &c);
   lcm->subscribe(hexapod::channels::kSimTruth, &Controller::OnTruth, &c);
+  lcm->subscribe(hexapod::channels::kSimSettings, &Controller::OnSettings, &c);
   args.insert(args.begin(), {Bin(), "--lcm-url", kUrl, "--quiet", "--summary", summary});
   ChildProcess sim(args, kInheritOutput);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -184,6 +193,34 @@ TEST(SimLockstepTest, FreeRunningAtFullSpeedStopsAfterTheDuration) {
   EXPECT_LT(s["distance_m"].get<double>(), 1e-3);
 }
 
+TEST(SimLockstepTest, PublishesItsSettingsWithTheTerrainHash) {
+  // At start and once a second of sim time: the terrain file and the hash of its bytes (the
+  // hash of gait_config_t's description_hash), the sim config, the seed.
+  const std::string terrain = std::string(HEXAPOD_SOURCE_DIR) + "/missions/terrain/step.toml";
+  Controller c;
+  c.mode = Controller::Mode::kSilent;
+  RunSim(c, {"--speed", "0", "--duration", "2.5", "--terrain", terrain, "--seed", "9"},
+         TempPath("settings"));
+  ASSERT_EQ(c.settings.size(), 3u);  // ticks 0, 50, 100
+  for (size_t i = 0; i < c.settings.size(); ++i) {
+    const hexapod::sim_settings_t& s = c.settings[i];
+    EXPECT_EQ(s.seq, static_cast<int64_t>(i));
+    EXPECT_EQ(s.tick, 50 * static_cast<int64_t>(i));
+    EXPECT_EQ(s.terrain_path, terrain);
+    EXPECT_EQ(s.terrain_hash, hexapod::FileHash(terrain));
+    EXPECT_NE(s.terrain_hash, 0);
+    EXPECT_EQ(s.sim_config_hash, hexapod::FileHash(s.sim_config_path));
+    EXPECT_EQ(s.seed, 9);
+  }
+  // Without --terrain: no path, hash 0.
+  Controller flat;
+  flat.mode = Controller::Mode::kSilent;
+  RunSim(flat, {"--speed", "0", "--duration", "0.1"}, TempPath("settings_flat"));
+  ASSERT_EQ(flat.settings.size(), 1u);
+  EXPECT_EQ(flat.settings[0].terrain_path, "");
+  EXPECT_EQ(flat.settings[0].terrain_hash, 0);
+}
+
 // The real pair: hexapod-gait --lockstep answers hexapod-sim --lockstep, and this test plays
 // teleop (one command per simulator tick, as teleop --sim-clock does): stand, then walk
 // forward with V = 0.04 m for 10 gait cycles (30 swings, counted on HEXAPOD_GAIT_STATUS: a
@@ -262,6 +299,14 @@ TEST(SimLockstepTest, BadFlagsAndConfigFailClearly) {
   EXPECT_NE(hexapod::test::Run({Bin(), "--speed", "-1"}, 30).status, 0);
   EXPECT_NE(hexapod::test::Run({Bin(), "--start", "sideways"}, 30).status, 0);
   EXPECT_EQ(hexapod::test::Run({Bin(), "--config", "/nonexistent.toml"}, 30).status, 2);
+  // A bad terrain file names the file, the key and the value, and exits 2.
+  const std::string bad = ::testing::TempDir() + "/bad_terrain_" + std::to_string(getpid());
+  std::ofstream(bad) << "[rough]\namplitude = nan\ncell = 0.05\nx_range = [0, 1]\n";
+  const hexapod::test::RunResult r = hexapod::test::Run({Bin(), "--terrain", bad}, 30);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(bad + ": key 'rough.amplitude': must be finite, got nan"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(hexapod::test::Run({Bin(), "--terrain", "/nonexistent.toml"}, 30).status, 2);
   EXPECT_EQ(hexapod::test::Run({Bin(), "--help"}, 30).status, 0);
 }
 
