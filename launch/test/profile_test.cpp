@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace hexapod::launch {
 namespace {
 
@@ -157,6 +159,29 @@ TEST(ProfileTest, EveryShippedProfileIsListedWithItsDescription) {
   for (const char* name : {"robot", "sim", "sim-mission", "station", "twin"}) {
     ASSERT_EQ(profiles.count(name), 1u) << name;
     EXPECT_FALSE(profiles.at(name).empty()) << name;
+  }
+}
+
+TEST(ProfileTest, SimProfilesPassTheTerrainToTheSimulator) {
+  // --var terrain=FILE reaches hexapod-sim --terrain; the default "" is flat ground.
+  const std::map<std::string, std::string> builtins = {{"data_dir", "/usr/share/hexapod"}};
+  for (const char* name : {"sim", "sim-mission"}) {
+    const std::string path = std::string(HEXAPOD_PROFILES_DIR) + "/" + name + ".toml";
+    auto sim_command = [&](const Profile& p) {
+      for (const ProcessSpec& s : p.processes)
+        if (s.name == "sim") return s.command;
+      return std::vector<std::string>{};
+    };
+    const std::vector<std::string> course =
+        sim_command(LoadProfile(path, {{"terrain", "/c/step.toml"}}, builtins));
+    const auto at = std::find(course.begin(), course.end(), "--terrain");
+    ASSERT_NE(at, course.end()) << name;
+    ASSERT_NE(at + 1, course.end()) << name;
+    EXPECT_EQ(*(at + 1), "/c/step.toml") << name;
+    const std::vector<std::string> flat = sim_command(LoadProfile(path, {}, builtins));
+    const auto flat_at = std::find(flat.begin(), flat.end(), "--terrain");
+    ASSERT_NE(flat_at, flat.end()) << name;
+    EXPECT_EQ(*(flat_at + 1), "") << name;
   }
 }
 
