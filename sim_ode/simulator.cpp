@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "robot_model/attitude.h"
 
@@ -34,16 +36,32 @@ Pose StartBodyPose(const RobotDescription& robot, const PerJoint& q, double head
   const Eigen::Vector3d normal = BaseNormal(terrain);
   body.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normal) * heading;
   body.position = normal * height;  // the base plane passes through the origin
-  // The feet on the base plane; lifted until the highest box or bump under one is below it.
-  const auto plane = [&](const Eigen::Vector3d& p) {
-    return terrain.slope ? -(normal.x() * p.x() + normal.y() * p.y()) / normal.z() : 0.0;
-  };
-  double lift = 0;
+  // On the base plane; then lifted until no sampled point of the robot is inside the
+  // terrain: the foot spheres, the ends of every link capsule, the body plate's underside
+  // (centre and rim). Each point with its clearance, the radius of the geom round it.
+  std::vector<std::pair<Eigen::Vector3d, double>> points;  // centre frame, radius
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const JointVector ql(q[JointIndex(leg, 0)], q[JointIndex(leg, 1)], q[JointIndex(leg, 2)]);
-    const Eigen::Vector3d foot =
-        body.position + body.orientation * internal::ComputeLegGeometry(robot, leg, ql).foot;
-    lift = std::max(lift, TerrainHeight(terrain, foot.x(), foot.y()) - plane(foot));
+    const internal::LegGeometry g = internal::ComputeLegGeometry(robot, leg, ql);
+    points.emplace_back(g.foot, robot.foot_radius_m);
+    points.emplace_back(g.anchor[0], robot.coxa.radius_m);
+    points.emplace_back(g.anchor[1], robot.femur.radius_m);
+    points.emplace_back(g.anchor[2], robot.tibia.radius_m);
+    points.emplace_back(g.bend, robot.tibia.radius_m);
+  }
+  constexpr int kRim = 24;
+  const double under = -robot.body_thickness_m / 2;
+  points.emplace_back(Eigen::Vector3d(0, 0, under), 0.0);
+  for (int k = 0; k < kRim; ++k) {
+    const double a = 2 * kPi * k / kRim;
+    points.emplace_back(Eigen::Vector3d(robot.body_radius_m * std::cos(a),
+                                        robot.body_radius_m * std::sin(a), under),
+                        0.0);
+  }
+  double lift = 0;
+  for (const auto& [local, radius] : points) {
+    const Eigen::Vector3d p = body.position + body.orientation * local;
+    lift = std::max(lift, TerrainHeight(terrain, p.x(), p.y()) - (p.z() - radius));
   }
   body.position.z() += lift;
   return body;

@@ -33,7 +33,8 @@ StartPose ParseStartPose(const std::string& name);
 
 /// Where the body starts for joints `q` and heading `heading_rad`: on flat ground at
 /// StandingHeight above the origin, level; on a slope tilted with it, the feet on it; then
-/// raised by the most any foot's ground (a box, a rough bump) stands above the base plane.
+/// raised until no sampled point of the robot (feet, link ends, the plate's underside) is
+/// inside a box or a rough bump.
 Pose StartBodyPose(const RobotDescription& robot, const PerJoint& q, double heading_rad,
                    const Terrain& terrain);
 

@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr int64_t kMaxVertices = 1'000'000;  // a 50 m x 50 m patch of 5 cm cells
+// One ODE geom each, every robot geom tested against each one's bounds every step.
+constexpr size_t kMaxBoxes = 10'000;
+constexpr int64_t kMaxBoxCells = 100'000;
 
 // [a, b] with a < b, both within +-limit.
 std::array<double, 2> ReadRange(TomlReader& r, std::string_view key, double limit) {
@@ -69,7 +72,11 @@ Terrain ParseTerrain(std::string_view toml_text, std::string_view source) {
   const TomlDocument doc = TomlDocument::Parse(toml_text, source);
   TomlReader root = doc.Root();
   Terrain t;
-  for (TomlReader& r : root.Tables("box")) {
+  std::vector<TomlReader> boxes = root.Tables("box");
+  if (boxes.size() > kMaxBoxes)
+    root.Fail("box", "at most " + std::to_string(kMaxBoxes) + " boxes, got " +
+                         std::to_string(boxes.size()));
+  for (TomlReader& r : boxes) {
     TerrainBox b;
     const auto c = r.Numbers<3>("center");
     b.center = Eigen::Vector3d(c[0], c[1], c[2]);
@@ -109,6 +116,9 @@ Terrain ParseTerrain(std::string_view toml_text, std::string_view source) {
     if (nx * ny > kMaxVertices)
       r.Fail("cell", "gives " + std::to_string(nx * ny) + " vertices, more than " +
                          std::to_string(kMaxVertices) + ", got " + FormatConfigNumber(s.cell_m));
+    if (s.shape == RoughShape::kBoxes && (nx - 1) * (ny - 1) > kMaxBoxCells)
+      r.Fail("shape", "\"boxes\" makes one box per cell: at most " + std::to_string(kMaxBoxCells) +
+                          " cells, got " + std::to_string((nx - 1) * (ny - 1)) + " (use \"mesh\")");
     r.RejectUnknownKeys();
     t.rough = s;
     t.rough_ground = GenerateRoughGround(s);

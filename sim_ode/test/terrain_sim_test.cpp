@@ -294,6 +294,22 @@ TEST(TerrainSimTest, StandsStillOnRoughGround) {
   }
 }
 
+TEST(TerrainSimTest, StartsAboveABoxUnderTheBody) {
+  // A 20 cm pillar under the body centre: the robot starts resting on it, not inside it (ODE
+  // would throw it up; placing only the feet put the body 0.35 m up within a second).
+  Terrain t;
+  TerrainBox pillar;
+  pillar.center = Eigen::Vector3d(0, 0, 0.1);
+  pillar.size = Eigen::Vector3d(0.05, 0.05, 0.2);
+  t.boxes.push_back(pillar);
+  Simulator sim(Robot(), Config(), StartPose::kHome, t);
+  const double start_z = sim.observation().truth.body.position.z();
+  EXPECT_NEAR(start_z - Robot().body_thickness_m / 2, 0.2, 1e-9);
+  Simulate(&sim, 1.0);
+  EXPECT_LT(sim.statistics().max_height_m, start_z + 0.002);
+  EXPECT_NEAR(sim.observation().truth.body.position.z(), start_z, 0.005);
+}
+
 TEST(TerrainSimTest, FlatTerrainIsTheDefaultWorld) {
   // Terrain{} builds exactly the world without one: bit-identical observations.
   Simulator a(Robot(), Config());

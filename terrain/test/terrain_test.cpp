@@ -140,6 +140,13 @@ TEST(TerrainTest, RejectsBadValuesNamingTheValue) {
   EXPECT_EQ(ErrorOf("[slope]\npitch_deg = 5\n" + rough + "amplitude = 0.01\n"),
             "course.toml: key 'rough': cannot be combined with [slope] (rough ground lies on z = "
             "0)");
+  EXPECT_EQ(ErrorOf("[rough]\namplitude = 0.01\ncell = 0.01\nx_range = [0, 10]\nshape = "
+                    "\"boxes\"\n"),
+            "course.toml: key 'rough.shape': \"boxes\" makes one box per cell: at most 100000 "
+            "cells, got 200000 (use \"mesh\")");
+  std::string many;
+  for (int i = 0; i < 10001; ++i) many += "[[box]]\ncenter = [0, 0, 0]\nsize = [1, 1, 1]\n";
+  EXPECT_EQ(ErrorOf(many), "course.toml: key 'box': at most 10000 boxes, got 10001");
   EXPECT_NE(ErrorOf("[[box]\n"), "");  // a TOML syntax error
 }
 
