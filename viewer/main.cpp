@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
       "hexapod-view: draws the hexapod in 3D from the LCM bus - body, legs (Table I kinematics),\n"
       "ground grid, foot contacts, the commanded pose as a ghost - with an overlay of the gait,\n"
       "safety state and message rates. Subscribes HEXAPOD_JOINT_STATE (sim and hardware),\n"
-      "HEXAPOD_SIM_TRUTH, HEXAPOD_IMU, HEXAPOD_JOINT_CMD and HEXAPOD_GAIT_STATUS.\n"
+      "HEXAPOD_SIM_TRUTH, HEXAPOD_IMU, HEXAPOD_JOINT_CMD, HEXAPOD_GAIT_STATUS and\n"
+      "HEXAPOD_SIM_SETTINGS (to check that --terrain is the simulator's).\n"
       "Keys: 1-4 views (3/4 of Fig. 2, top, side, front), space pause, g ghost, t twin layout,\n"
       "c contacts, o overlay, h help, s screenshot, q quit; drag orbit, right-drag pan, wheel "
       "zoom."};
@@ -93,7 +94,11 @@ int main(int argc, char** argv) {
   hexapod::RobotDescription robot;
   try {
     robot = hexapod::LoadRobotDescription(config);
-    if (!terrain.empty()) opt.terrain = hexapod::LoadTerrain(terrain);
+    if (!terrain.empty()) {
+      opt.terrain = hexapod::LoadTerrain(terrain);
+      opt.terrain_path = terrain;
+      opt.terrain_hash = hexapod::FileHash(terrain);
+    }
   } catch (const hexapod::ConfigError& e) {
     std::cerr << "hexapod-view: " << e.what() << "\n";
     return 2;

@@ -49,6 +49,17 @@ std::string LiftedLegs(const int8_t (&lifted)[6]) {
   return s.empty() ? "none" : s;
 }
 
+std::optional<OverlayLine> TerrainLine(const ViewerState& state, const OverlayContext& ctx) {
+  const auto& s = state.sim_settings();
+  if (!s) return std::nullopt;
+  auto name = [](const std::string& path) { return path.empty() ? std::string("flat") : path; };
+  if (s->terrain_hash == ctx.terrain_hash)
+    return OverlayLine{"terrain " + name(s->terrain_path), kDim};
+  return OverlayLine{"TERRAIN: the simulator runs on " + name(s->terrain_path) + ", drawn is " +
+                         name(ctx.terrain_path) + " (give --terrain " + name(s->terrain_path) + ")",
+                     kWarn};
+}
+
 std::vector<OverlayLine> BuildOverlay(const ViewerState& state, int64_t now_us,
                                       const OverlayContext& ctx) {
   std::vector<OverlayLine> out;
@@ -67,6 +78,8 @@ std::vector<OverlayLine> BuildOverlay(const ViewerState& state, int64_t now_us,
   if (const auto& sim = state.sim_joints()) {
     out.push_back({Format("sim time %.2f s", static_cast<double>(sim->utime) * 1e-6), kDim});
   }
+
+  if (auto terrain = TerrainLine(state, ctx)) out.push_back(*terrain);
 
   // Gait.
   if (const auto& g = state.gait_status()) {

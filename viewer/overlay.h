@@ -4,6 +4,7 @@
 // e-stop, message rates. Pure: lines of text and their colours from a ViewerState.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,11 @@ struct OverlayLine {
 /// What the viewer itself adds to the overlay.
 struct OverlayContext {
   bool paused = false;
-  std::string note;         // e.g. "preview: standing pose from the kinematics (no bus)"
-  std::string camera_name;  // current preset or "free"
-  bool show_rates = true;   // message rates (off for kinematic previews: there is no bus)
+  std::string note;          // e.g. "preview: standing pose from the kinematics (no bus)"
+  std::string camera_name;   // current preset or "free"
+  bool show_rates = true;    // message rates (off for kinematic previews: there is no bus)
+  std::string terrain_path;  // the --terrain file drawn, "" = flat ground
+  int64_t terrain_hash = 0;  // its FileHash, 0 = flat ground
 };
 
 /// Roll, pitch, yaw (rad) of a unit quaternion [w, x, y, z] body->world, ZYX convention:
@@ -34,6 +37,10 @@ std::string ModeName(int mode);
 
 /// Leg numbers 1..6 of the true entries, space separated, or "none".
 std::string LiftedLegs(const int8_t (&lifted)[6]);
+
+/// The terrain line: what the simulator runs on (HEXAPOD_SIM_SETTINGS) against what is
+/// drawn; a warning when they differ (by the files' hashes). Empty without settings.
+std::optional<OverlayLine> TerrainLine(const ViewerState& state, const OverlayContext& ctx);
 
 /// The overlay at receive time `now_us`, top line first.
 std::vector<OverlayLine> BuildOverlay(const ViewerState& state, int64_t now_us,

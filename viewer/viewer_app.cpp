@@ -128,6 +128,8 @@ int RunViewer(const ViewerOptions& opt, const RobotDescription& robot) {
   }
 
   OverlayContext ctx;
+  ctx.terrain_path = opt.terrain_path;  // checked against the simulator's settings
+  ctx.terrain_hash = opt.terrain_hash;
   if (preview) {
     ctx.note = "preview '" + preview->name + "' (kinematics, no bus): " + preview->description;
     ctx.show_rates = false;

@@ -29,7 +29,9 @@ struct ViewerOptions {
   bool ghost = true;
   bool contacts = true;
   bool twin_side_by_side = true;
-  Terrain terrain;  // --terrain: drawn under the robot (default: the plane z = 0)
+  Terrain terrain;           // --terrain: drawn under the robot (default: the plane z = 0)
+  std::string terrain_path;  // its file, "" = none
+  int64_t terrain_hash = 0;  // FileHash of the file, compared with the simulator's
 };
 
 /// Runs the viewer until the window is closed, q/Escape, SIGINT/SIGTERM, or the screenshot

@@ -27,7 +27,11 @@ ViewerLcm::ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()>
       gait_status_(
           *lcm, ch(channels::kGaitStatus),
           [this](const gait_status_t& m) { state_->OnGaitStatus(m, clock_()); },
-          CountAs(Channel::kGaitStatus)) {}
+          CountAs(Channel::kGaitStatus)),
+      sim_settings_(
+          *lcm, ch(channels::kSimSettings),
+          [this](const sim_settings_t& m) { state_->OnSimSettings(m); },
+          [this](bus::DecodeStatus) { state_->OnUndecodableSettings(); }) {}
 
 std::function<void(bus::DecodeStatus)> ViewerLcm::CountAs(Channel c) {
   return [this, c](bus::DecodeStatus) { state_->OnUndecodable(c); };

@@ -37,6 +37,7 @@ class ViewerLcm {
   bus::Inbox<imu_t> imu_;
   bus::Inbox<joint_cmd_t> joint_cmds_;
   bus::Inbox<gait_status_t> gait_status_;
+  bus::Inbox<sim_settings_t> sim_settings_;
 };
 
 }  // namespace hexapod::viewer

@@ -148,8 +148,17 @@ bool ViewerState::Fresh(Channel c, int64_t now_us) const {
   return stats(c).AgeS(now_us) < kStaleAfterS;
 }
 
+bool ViewerState::OnSimSettings(const sim_settings_t& msg) {
+  if (!std::isfinite(msg.physics_rate_hz)) {
+    ++settings_rejected_;
+    return false;
+  }
+  sim_settings_ = msg;
+  return true;
+}
+
 int64_t ViewerState::TotalRejected() const {
-  int64_t n = 0;
+  int64_t n = settings_rejected_;
   for (const ChannelStats& s : stats_) n += s.rejected;
   return n;
 }

@@ -18,6 +18,7 @@
 #include "hexapod/imu_t.hpp"
 #include "hexapod/joint_cmd_t.hpp"
 #include "hexapod/joint_state_t.hpp"
+#include "hexapod/sim_settings_t.hpp"
 #include "hexapod/sim_truth_t.hpp"
 
 namespace hexapod::viewer {
@@ -78,6 +79,11 @@ class ViewerState {
   bool OnGaitStatus(const gait_status_t& msg, int64_t now_us);
   /// Counts a message of `channel` that could not even be decoded.
   void OnUndecodable(Channel channel);
+  /// Accepts the simulator's settings (the terrain it runs on: overlay). Rejects a
+  /// non-finite physics rate. Not a Channel: it comes once a second, no rate to show.
+  bool OnSimSettings(const sim_settings_t& msg);
+  /// Counts a settings message that could not be decoded.
+  void OnUndecodableSettings() { ++settings_rejected_; }
 
   const std::optional<joint_state_t>& sim_joints() const { return sim_joints_; }
   const std::optional<joint_state_t>& hardware_joints() const { return hardware_joints_; }
@@ -85,11 +91,12 @@ class ViewerState {
   const std::optional<imu_t>& imu() const { return imu_; }
   const std::optional<joint_cmd_t>& joint_cmd() const { return joint_cmd_; }
   const std::optional<gait_status_t>& gait_status() const { return gait_status_; }
+  const std::optional<sim_settings_t>& sim_settings() const { return sim_settings_; }
 
   const ChannelStats& stats(Channel c) const { return stats_[static_cast<int>(c)]; }
   /// True when `c` has a message younger than kStaleAfterS at `now_us`.
   bool Fresh(Channel c, int64_t now_us) const;
-  /// Rejected messages over all channels.
+  /// Rejected messages over all channels and the settings.
   int64_t TotalRejected() const;
   int64_t rejected(RejectReason r) const { return reasons_[static_cast<int>(r)]; }
 
@@ -103,6 +110,8 @@ class ViewerState {
   std::optional<imu_t> imu_;
   std::optional<joint_cmd_t> joint_cmd_;
   std::optional<gait_status_t> gait_status_;
+  std::optional<sim_settings_t> sim_settings_;
+  int64_t settings_rejected_ = 0;
   std::array<ChannelStats, kNumChannels> stats_{};
   std::array<int64_t, 4> reasons_{};
 };

@@ -93,6 +93,37 @@ TEST(OverlayTest, ShowsGaitPhaseSafetyAndRates) {
   EXPECT_TRUE(Contains(BuildOverlay(s, now, OverlayContext{}), "E-STOP latched"));
 }
 
+TEST(OverlayTest, WarnsWhenTheDrawnTerrainIsNotTheSimulators) {
+  ViewerState s;
+  OverlayContext ctx;
+  EXPECT_FALSE(TerrainLine(s, ctx));  // no simulator settings: nothing to compare
+  EXPECT_FALSE(Contains(BuildOverlay(s, 0, ctx), "errain"));
+  sim_settings_t m{};
+  m.terrain_path = "missions/terrain/step.toml";
+  m.terrain_hash = 1234;
+  ASSERT_TRUE(s.OnSimSettings(m));
+  // Drawn flat, the simulator on the step: a warning naming the file to give.
+  std::optional<OverlayLine> line = TerrainLine(s, ctx);
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->text,
+            "TERRAIN: the simulator runs on missions/terrain/step.toml, drawn is flat (give "
+            "--terrain missions/terrain/step.toml)");
+  EXPECT_GT(line->colour.r, line->colour.b + 0.5f);  // the warning colour
+  EXPECT_TRUE(Contains(BuildOverlay(s, 0, ctx), "TERRAIN: the simulator runs on"));
+  // The same file (by its hash, wherever it lies): a plain line.
+  ctx.terrain_path = "/elsewhere/step.toml";
+  ctx.terrain_hash = 1234;
+  line = TerrainLine(s, ctx);
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->text, "terrain missions/terrain/step.toml");
+  // Both flat.
+  m.terrain_path = "";
+  m.terrain_hash = 0;
+  ASSERT_TRUE(s.OnSimSettings(m));
+  ctx = OverlayContext{};
+  EXPECT_EQ(TerrainLine(s, ctx)->text, "terrain flat");
+}
+
 TEST(OverlayTest, ShowsSpeedHeightAndAttitudeFromTruth) {
   ViewerState s;
   sim_truth_t t{};

@@ -124,6 +124,21 @@ TEST(ViewerStateTest, UndecodableMessagesAreCounted) {
   EXPECT_EQ(s.rejected(RejectReason::kMalformed), 1);
 }
 
+TEST(ViewerStateTest, KeepsTheSimSettingsAndRejectsGarbage) {
+  ViewerState s;
+  sim_settings_t m{};
+  m.terrain_hash = 7;
+  m.physics_rate_hz = 100;
+  EXPECT_TRUE(s.OnSimSettings(m));
+  m.terrain_hash = 8;
+  m.physics_rate_hz = NAN;
+  EXPECT_FALSE(s.OnSimSettings(m));
+  ASSERT_TRUE(s.sim_settings());
+  EXPECT_EQ(s.sim_settings()->terrain_hash, 7);  // the last good one stays
+  s.OnUndecodableSettings();
+  EXPECT_EQ(s.TotalRejected(), 2);
+}
+
 TEST(ViewerStateTest, FreshUntilOneSecondAfterTheLastMessage) {
   ViewerState s;
   EXPECT_FALSE(s.Fresh(Channel::kJointCmd, 0));
