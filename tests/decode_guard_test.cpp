@@ -169,6 +169,7 @@ TEST(DecodeGuardTest, EveryWindowAtEveryBoundaryIsRejectedOrDecodesExactly) {
   ExpectBoundariesSafe<servo_status_t>();
   ExpectBoundariesSafe<sim_status_t>();
   ExpectBoundariesSafe<twin_divergence_t>();
+  ExpectBoundariesSafe<sim_settings_t>();
   ExpectBoundariesSafe<hexapod_test::probe_t>();
 }
 

@@ -31,7 +31,11 @@ ViewerLcm::ViewerLcm(lcm::LCM* lcm, ViewerState* state, std::function<int64_t()>
       twin_divergence_(
           *lcm, ch(channels::kTwinDivergence),
           [this](const twin_divergence_t& m) { state_->OnTwinDivergence(m, clock_()); },
-          CountAs(Channel::kTwinDivergence)) {}
+          CountAs(Channel::kTwinDivergence)),
+      sim_settings_(
+          *lcm, ch(channels::kSimSettings),
+          [this](const sim_settings_t& m) { state_->OnSimSettings(m); },
+          [this](bus::DecodeStatus) { state_->OnUndecodableSettings(); }) {}
 
 std::function<void(bus::DecodeStatus)> ViewerLcm::CountAs(Channel c) {
   return [this, c](bus::DecodeStatus) { state_->OnUndecodable(c); };
