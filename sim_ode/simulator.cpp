@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "robot_model/attitude.h"
 
@@ -21,8 +23,53 @@ StartPose ParseStartPose(const std::string& name) {
   throw ConfigError("start pose must be \"home\" or \"rest\", got \"" + name + "\"");
 }
 
-Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, StartPose start)
-    : robot_(robot), config_(config), rng_(config.seed) {
+Pose StartBodyPose(const RobotDescription& robot, const PerJoint& q, double heading_rad,
+                   const Terrain& terrain) {
+  const double height = StandingHeight(robot, q);
+  const Eigen::Quaterniond heading(Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()));
+  Pose body;
+  if (terrain.flat()) {
+    body.position = Eigen::Vector3d(0, 0, height);
+    body.orientation = heading;
+    return body;
+  }
+  const Eigen::Vector3d normal = BaseNormal(terrain);
+  body.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normal) * heading;
+  body.position = normal * height;  // the base plane passes through the origin
+  // On the base plane; then lifted until no sampled point of the robot is inside the
+  // terrain: the foot spheres, the ends of every link capsule, the body plate's underside
+  // (centre and rim). Each point with its clearance, the radius of the geom round it.
+  std::vector<std::pair<Eigen::Vector3d, double>> points;  // centre frame, radius
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const JointVector ql(q[JointIndex(leg, 0)], q[JointIndex(leg, 1)], q[JointIndex(leg, 2)]);
+    const internal::LegGeometry g = internal::ComputeLegGeometry(robot, leg, ql);
+    points.emplace_back(g.foot, robot.foot_radius_m);
+    points.emplace_back(g.anchor[0], robot.coxa.radius_m);
+    points.emplace_back(g.anchor[1], robot.femur.radius_m);
+    points.emplace_back(g.anchor[2], robot.tibia.radius_m);
+    points.emplace_back(g.bend, robot.tibia.radius_m);
+  }
+  constexpr int kRim = 24;
+  const double under = -robot.body_thickness_m / 2;
+  points.emplace_back(Eigen::Vector3d(0, 0, under), 0.0);
+  for (int k = 0; k < kRim; ++k) {
+    const double a = 2 * kPi * k / kRim;
+    points.emplace_back(Eigen::Vector3d(robot.body_radius_m * std::cos(a),
+                                        robot.body_radius_m * std::sin(a), under),
+                        0.0);
+  }
+  double lift = 0;
+  for (const auto& [local, radius] : points) {
+    const Eigen::Vector3d p = body.position + body.orientation * local;
+    lift = std::max(lift, TerrainHeight(terrain, p.x(), p.y()) - (p.z() - radius));
+  }
+  body.position.z() += lift;
+  return body;
+}
+
+Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, StartPose start,
+                     const Terrain& terrain)
+    : robot_(robot), config_(config), terrain_(terrain), rng_(config.seed) {
   for (int j = 0; j < 3; ++j) servo_[j] = servo_model::Params::FromDescription(robot, j);
   period_s_ = 1.0 / robot.gait.control_rate_hz;
   steps_per_period_ = PhysicsStepsPerControlPeriod(robot, config);
@@ -35,12 +82,9 @@ Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, Sta
     servo_state_[i] = servo_model::AtRest(start_q_[i]);
   }
 
-  Pose body;
-  body.position = Eigen::Vector3d(0, 0, StandingHeight(robot, start_q_));
-  body.orientation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(config.start_heading_rad, Eigen::Vector3d::UnitZ()));
+  const Pose body = StartBodyPose(robot, start_q_, config.start_heading_rad, terrain);
   start_position_ = body.position;
-  model_ = std::make_unique<OdeModel>(robot, config, body, start_q_);
+  model_ = std::make_unique<OdeModel>(robot, config, body, start_q_, terrain);
 
   last_yaw_ = RollPitchYaw(body.orientation)[2];
   stats_.min_height_m = stats_.max_height_m = body.position.z();

@@ -104,6 +104,7 @@ int RunViewer(const ViewerOptions& opt, const RobotDescription& robot) {
   SdlWindow sdl;
   if (!OpenWindow(opt, &sdl)) return 1;
   Renderer renderer(opt.font, opt.font_px);
+  renderer.SetTerrain(opt.terrain);
   if (!renderer.text_error().empty()) {
     std::cerr << "hexapod-view: overlay text off: " << renderer.text_error() << "\n";
   }
@@ -127,6 +128,8 @@ int RunViewer(const ViewerOptions& opt, const RobotDescription& robot) {
   }
 
   OverlayContext ctx;
+  ctx.terrain_path = opt.terrain_path;  // checked against the simulator's settings
+  ctx.terrain_hash = opt.terrain_hash;
   if (preview) {
     ctx.note = "preview '" + preview->name + "' (kinematics, no bus): " + preview->description;
     ctx.show_rates = false;

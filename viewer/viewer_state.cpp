@@ -59,6 +59,8 @@ const char* ChannelLabel(Channel c) {
       return "JOINT_CMD";
     case Channel::kGaitStatus:
       return "GAIT_STATUS";
+    case Channel::kTwinDivergence:
+      return "TWIN_DIVERGENCE";
   }
   return "?";
 }
@@ -142,14 +144,38 @@ bool ViewerState::OnGaitStatus(const gait_status_t& msg, int64_t now_us) {
   return true;
 }
 
+bool ViewerState::OnTwinDivergence(const twin_divergence_t& msg, int64_t now_us) {
+  if (!std::isfinite(msg.window_s) || !std::isfinite(msg.rms_rad) ||
+      !std::isfinite(msg.max_abs_rad) || !std::isfinite(msg.lag_s) ||
+      !AllFinite(msg.rms_per_joint_rad) || !std::isfinite(msg.run_rms_rad) ||
+      !std::isfinite(msg.run_max_abs_rad)) {
+    return Reject(Channel::kTwinDivergence, RejectReason::kNonFinite);
+  }
+  if (msg.worst_joint < -1 || msg.worst_joint >= 18) {  // 18 joints
+    return Reject(Channel::kTwinDivergence, RejectReason::kOutOfRange);
+  }
+  twin_divergence_ = msg;
+  Accept(Channel::kTwinDivergence, now_us);
+  return true;
+}
+
 void ViewerState::OnUndecodable(Channel channel) { Reject(channel, RejectReason::kMalformed); }
 
 bool ViewerState::Fresh(Channel c, int64_t now_us) const {
   return stats(c).AgeS(now_us) < kStaleAfterS;
 }
 
+bool ViewerState::OnSimSettings(const sim_settings_t& msg) {
+  if (!std::isfinite(msg.physics_rate_hz)) {
+    ++settings_rejected_;
+    return false;
+  }
+  sim_settings_ = msg;
+  return true;
+}
+
 int64_t ViewerState::TotalRejected() const {
-  int64_t n = 0;
+  int64_t n = settings_rejected_;
   for (const ChannelStats& s : stats_) n += s.rejected;
   return n;
 }

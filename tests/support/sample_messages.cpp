@@ -105,4 +105,26 @@ sim_status_t Sample() {
   m.reject_count = {1, 2};
   return m;
 }
+template <>
+twin_divergence_t Sample() {
+  twin_divergence_t m{};
+  m.utime = 2'000'000;
+  m.window_s = 5;
+  m.samples = 250;
+  m.rms_rad = 0.004;
+  m.worst_joint = 4;
+  return m;
+}
+template <>
+sim_settings_t Sample() {
+  sim_settings_t m{};
+  m.tick = 100;
+  m.terrain_path = "missions/terrain/step.toml";
+  m.terrain_hash = 0x1234567890abcdefll;
+  m.sim_config_path = "sim.toml";
+  m.sim_config_hash = -5;
+  m.seed = 1;
+  m.physics_rate_hz = 1000;
+  return m;
+}
 }  // namespace hexapod::test

@@ -93,6 +93,37 @@ TEST(OverlayTest, ShowsGaitPhaseSafetyAndRates) {
   EXPECT_TRUE(Contains(BuildOverlay(s, now, OverlayContext{}), "E-STOP latched"));
 }
 
+TEST(OverlayTest, WarnsWhenTheDrawnTerrainIsNotTheSimulators) {
+  ViewerState s;
+  OverlayContext ctx;
+  EXPECT_FALSE(TerrainLine(s, ctx));  // no simulator settings: nothing to compare
+  EXPECT_FALSE(Contains(BuildOverlay(s, 0, ctx), "errain"));
+  sim_settings_t m{};
+  m.terrain_path = "missions/terrain/step.toml";
+  m.terrain_hash = 1234;
+  ASSERT_TRUE(s.OnSimSettings(m));
+  // Drawn flat, the simulator on the step: a warning naming the file to give.
+  std::optional<OverlayLine> line = TerrainLine(s, ctx);
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->text,
+            "TERRAIN: the simulator runs on missions/terrain/step.toml, drawn is flat (give "
+            "--terrain missions/terrain/step.toml)");
+  EXPECT_GT(line->colour.r, line->colour.b + 0.5f);  // the warning colour
+  EXPECT_TRUE(Contains(BuildOverlay(s, 0, ctx), "TERRAIN: the simulator runs on"));
+  // The same file (by its hash, wherever it lies): a plain line.
+  ctx.terrain_path = "/elsewhere/step.toml";
+  ctx.terrain_hash = 1234;
+  line = TerrainLine(s, ctx);
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->text, "terrain missions/terrain/step.toml");
+  // Both flat.
+  m.terrain_path = "";
+  m.terrain_hash = 0;
+  ASSERT_TRUE(s.OnSimSettings(m));
+  ctx = OverlayContext{};
+  EXPECT_EQ(TerrainLine(s, ctx)->text, "terrain flat");
+}
+
 TEST(OverlayTest, ShowsSpeedHeightAndAttitudeFromTruth) {
   ViewerState s;
   sim_truth_t t{};
@@ -107,6 +138,36 @@ TEST(OverlayTest, ShowsSpeedHeightAndAttitudeFromTruth) {
   const auto lines = BuildOverlay(s, 0, OverlayContext{});
   EXPECT_TRUE(Contains(lines, "speed 0.050 m/s  height 0.126 m  feet down 4/6"));
   EXPECT_TRUE(Contains(lines, "roll +5.7"));
+}
+
+TEST(OverlayTest, ShowsTheTwinsDivergenceAndWhetherItAgrees) {
+  ViewerState s;
+  EXPECT_FALSE(Contains(BuildOverlay(s, 0, OverlayContext{}), "twin"));
+  EXPECT_FALSE(Contains(BuildOverlay(s, 0, OverlayContext{}), "TWIN_DIVERGENCE"));
+  twin_divergence_t d{};
+  d.window_s = 5;
+  d.rms_rad = 0.0068;
+  d.max_abs_rad = 0.247;
+  d.worst_joint = 4;  // leg 2, knee
+  d.lag_s = -0.0008;
+  d.run_rms_rad = 0.0071;
+  d.run_max_abs_rad = 0.25;
+  ASSERT_TRUE(s.OnTwinDivergence(d, 0));
+  auto lines = BuildOverlay(s, 0, OverlayContext{});
+  const OverlayLine* line = Find(lines, "twin, last 5 s");
+  ASSERT_NE(line, nullptr);
+  EXPECT_EQ(line->text, "twin, last 5 s: rms 0.0068 rad  max 0.247 rad (leg2_knee)  lag -0.8 ms");
+  const Rgba warn = line->colour;
+  EXPECT_TRUE(Contains(lines, "twin, whole run: rms 0.0071 rad  max 0.250 rad"));
+  EXPECT_TRUE(Contains(lines, "TWIN_DIVERGENCE"));
+  // Within the goals it is drawn in another colour; stale, dimmed.
+  d.rms_rad = 0.004;
+  d.max_abs_rad = 0.02;
+  ASSERT_TRUE(s.OnTwinDivergence(d, 0));
+  const Rgba good = Find(BuildOverlay(s, 0, OverlayContext{}), "twin, last")->colour;
+  EXPECT_NE(good.g, warn.g);
+  const Rgba stale = Find(BuildOverlay(s, 2'000'000, OverlayContext{}), "twin, last")->colour;
+  EXPECT_NE(stale.g, good.g);
 }
 
 TEST(OverlayTest, SaysWhatIsMissingAndWhatIsStale) {
