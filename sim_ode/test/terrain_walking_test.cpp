@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gait_controller/controller_lcm.h"
+#include "robot_model/attitude.h"
 #include "sim_ode/sim_lcm.h"
 #include "sim_ode/simulator.h"
 
@@ -35,16 +36,22 @@ struct Walk {
 
 // Stands (home start), then walks forward at the stride for `seconds` with swing apex
 // `foot_height_m`.
-Walk WalkForward(const Terrain& terrain, double foot_height_m, double seconds) {
+Walk WalkForward(const Terrain& terrain, double foot_height_m, double seconds,
+                 gait::LevelMode level = gait::LevelMode::kOff) {
   const RobotDescription& robot = Robot();
   Simulator sim(robot, LoadSimConfig(DefaultSimConfigPath()), StartPose::kHome, terrain);
-  gait::ControllerLcm controller(robot, gait::ControllerConfig::FromDescription(robot));
+  gait::ControllerConfig config = gait::ControllerConfig::FromDescription(robot);
+  config.levelling.mode = level;
+  gait::ControllerLcm controller(robot, config);
   Walk w;
   const int64_t end = std::llround(seconds * robot.gait.control_rate_hz);
   for (int64_t n = 0; n < end; ++n) {
     joint_state_t state = ToJointState(sim.observation());
     state.seq = n;
     controller.OnJointState(state);
+    imu_t imu = ToImu(sim.observation());
+    imu.seq = n;
+    controller.OnImu(imu);
     teleop_cmd_t t{};
     t.sender = "terrain-walk";
     t.seq = n + 1;
@@ -111,6 +118,22 @@ TEST(TerrainWalkingTest, WalksUpTheSlope) {
               0.01);
   EXPECT_LT(w.max_tilt_rad, 0.19);  // the slope's 0.175 rad, and little more
   EXPECT_EQ(w.link_contact_steps, 0);
+}
+
+TEST(TerrainWalkingTest, LevellingHoldsTheBodyLevelOnTheSlope) {
+  // The same walk with hexapod-gait --level level: the body's pitch, the slope's -0.175 rad
+  // without levelling, stays within 0.02 rad of level once it has settled (from 6 s on).
+  const Walk w = WalkForward(Course("slope"), 0, 12.0, gait::LevelMode::kLevel);
+  double worst = 0;
+  for (size_t n = 300; n < w.truth.size(); ++n) {
+    const std::array<double, 3> rpy = RollPitchYaw(w.truth[n].body.orientation);
+    worst = std::max({worst, std::abs(rpy[0]), std::abs(rpy[1])});
+  }
+  std::cout << "slope, levelled: worst roll or pitch from 6 s on " << worst << " rad, body at x "
+            << w.truth.back().body.position.x() << "\n";
+  EXPECT_LT(worst, 0.02);
+  EXPECT_GT(w.truth.back().body.position.x(), 0.4);
+  EXPECT_EQ(w.rejected, 0);
 }
 
 TEST(TerrainWalkingTest, CrossesRoughGround) {
