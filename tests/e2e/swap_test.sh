@@ -46,6 +46,9 @@ grep -q '"state":"tracking"' "$work/servo_status.jsonl" || fail "the servo drive
 "$bin/hexapod-log" export "$work/swap.lcmlog" --channel HEXAPOD_JOINT_STATE --format csv >"$work/states.csv"
 hw=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "source") s = i; next } $s == 2 { n++ } END { print n + 0 }' "$work/states.csv")
 [ "$hw" -gt 50 ] || fail "only $hw hardware joint states"
-pairs=$(json_number "$work/twin.json" pairs)
-[ "${pairs:-0}" -gt 20 ] || fail "twin comparer paired only ${pairs:-0} states"
+# The measured comparison (simulator interpolated at the hardware's sample instants); the
+# pairing by command tick is printed beside it.
+grep -h "commands:" "$work/sim1.log" || true
+samples=$(sed -n 's/^twin measured: \([0-9]*\) samples.*/\1/p' "$work/twin.log" | tail -1)
+[ "${samples:-0}" -gt 20 ] || fail "twin comparer measured only ${samples:-0} hardware samples"
 echo "PASS: swap with unbroken ticks; $hw hardware states; twin: $(tr -d '\n ' <"$work/twin.json" | cut -c1-120)"
