@@ -10,9 +10,12 @@ add_library(hexapod_servo_core STATIC
   driver_startup.cpp
   driver_goals.cpp
   driver_health.cpp
-  cycle_stats.cpp)
+  cycle_stats.cpp
+  identify_plan.cpp
+  identify_fit.cpp)
 target_include_directories(hexapod_servo_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexapod_servo_core PUBLIC hexapod_robot PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(hexapod_servo_core PUBLIC hexapod_robot hexapod_servo_model
+                      PRIVATE tomlplusplus::tomlplusplus)
 hexapod_data(DESTINATION servo COMPONENT robot FILES config/calibration.toml)
 
 # The shell's parts: LCM translation and the LibSerial port.
@@ -41,6 +44,7 @@ install(TARGETS hexapod-servo hexapod-servo-emu COMPONENT robot)
 if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME servo_protocol_test SOURCES test/protocol_test.cpp LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_calibration_test SOURCES test/calibration_test.cpp LIBS hexapod_servo_core)
+  hexapod_add_test(NAME servo_identify_test SOURCES test/identify_test.cpp LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_driver_test SOURCES test/driver_test.cpp LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_static_load_test SOURCES emulator/test/static_load_test.cpp
     LIBS hexapod_servo_emu_core)

@@ -62,9 +62,17 @@ EmulatedServo::EmulatedServo(uint8_t id, const ServoModel& model, int initial_ti
 void EmulatedServo::ResetRam() {
   std::fill(table_.begin() + xl::kEepromEnd, table_.end(), 0);
   Set(xl::kStatusReturnLevel, 2);
-  Set(xl::kPositionDGain, xl::kFactoryPositionDGain);
-  Set(xl::kPositionIGain, xl::kFactoryPositionIGain);
-  Set(xl::kPositionPGain, xl::kFactoryPositionPGain);
+  if (model_.servo_gains_at_power_up) {
+    Set(xl::kPositionDGain, model_.servo.d_gain);
+    Set(xl::kPositionIGain, model_.servo.i_gain);
+    Set(xl::kPositionPGain, model_.servo.p_gain);
+    Set(xl::kFeedforward2ndGain, model_.servo.ff2_gain);
+    Set(xl::kFeedforward1stGain, model_.servo.ff1_gain);
+  } else {
+    Set(xl::kPositionDGain, xl::kFactoryPositionDGain);
+    Set(xl::kPositionIGain, xl::kFactoryPositionIGain);
+    Set(xl::kPositionPGain, xl::kFactoryPositionPGain);
+  }
   state_ = servo_model::AtRest(state_.output_rad);
   Set(xl::kGoalPosition, std::lround(position_ticks()));
   UpdatePresentFields();

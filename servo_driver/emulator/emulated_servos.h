@@ -38,6 +38,9 @@ struct ServoModel {
   double temperature_c = 35.0;
   uint8_t firmware_version = 46;
   int64_t boot_time_us = 50000;  // after a Reboot the servo is silent this long
+  // Power-up (and reboot) gains of the position loop: the factory's (false) or `servo`'s, a
+  // robot whose servos were set up with them (hexapod-servo --identify measures those).
+  bool servo_gains_at_power_up = false;
 };
 
 class EmulatedServo {

@@ -72,6 +72,12 @@ int Main(int argc, char** argv) {
                  "down at the present positions (static_load.h), 'none' = unloaded")
       ->check(CLI::IsMember({"static", "none"}))
       ->capture_default_str();
+  std::string gains = "factory";
+  app.add_option("--gains", gains,
+                 "position loop gains at power-up: 'factory' (P 640, I 0, D 4000, FF 0) or "
+                 "'description' (the --config's [servo] gains, as if set up with them)")
+      ->check(CLI::IsMember({"factory", "description"}))
+      ->capture_default_str();
   app.add_option("--start-ticks", start_ticks, "present position of every servo at power-up")
       ->capture_default_str()
       ->check(hexapod::bus::FiniteRange(0, 4095));
@@ -94,6 +100,7 @@ int Main(int argc, char** argv) {
   ServoModel model;
   model.servo = servo_model::Params::FromDescription(robot, 0);
   model.initial_ticks = start_ticks;
+  model.servo_gains_at_power_up = gains == "description";
   const std::vector<uint8_t> ids = ParseIds(ids_text);
   std::vector<int> initial;
   for (uint8_t id : ids) {
