@@ -12,7 +12,9 @@ add_library(hexapod_servo_core STATIC
   driver_health.cpp
   cycle_stats.cpp
   identify_plan.cpp
-  identify_fit.cpp)
+  identify_fit.cpp
+  identify_run.cpp
+  identify_report.cpp)
 target_include_directories(hexapod_servo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_servo_core PUBLIC hexapod_robot hexapod_servo_model
                       PRIVATE tomlplusplus::tomlplusplus)
@@ -34,7 +36,7 @@ target_link_libraries(hexapod_servo_emu_core PUBLIC hexapod_servo_core hexapod_s
 add_library(hexapod_servo_pty STATIC emulator/pty_emulator.cpp)
 target_link_libraries(hexapod_servo_pty PUBLIC hexapod_servo_emu_core)
 
-add_executable(hexapod-servo main.cpp servo_options.cpp)
+add_executable(hexapod-servo main.cpp servo_options.cpp identify_command.cpp)
 target_link_libraries(hexapod-servo PRIVATE hexapod_servo_serial hexapod_servo_lcm hexapod_bus
                       CLI11::CLI11)
 add_executable(hexapod-servo-emu emulator/main.cpp)

@@ -24,6 +24,7 @@
 #include "servo_driver/calibration.h"
 #include "servo_driver/cycle_stats.h"
 #include "servo_driver/driver.h"
+#include "servo_driver/identify_command.h"
 #include "servo_driver/serial_bus.h"
 #include "servo_driver/servo_lcm.h"
 #include "servo_driver/servo_options.h"
@@ -52,6 +53,7 @@ int Main(int argc, char** argv) {
       LoadRobotDescription(o.config.empty() ? DefaultConfigPath() : o.config);
   const Calibration cal =
       LoadCalibration(o.calibration.empty() ? DefaultCalibrationPath() : o.calibration, robot);
+  if (!o.identify.empty()) return RunIdentifyCommand(o, robot, cal);
   const bus::RobotChannels ch(o.bus.robot);
   bus::CommandGate gate(bus::ResolveAuth(o.bus).key, std::llround(o.bus.takeover_s * 1e6),
                         ch(channels::kJointCmd));

@@ -83,6 +83,20 @@ void AddServoFlags(CLI::App& app, Options* o) {
       ->check(bus::FiniteRange(0.0, 1e9));
   app.add_flag("--stats", o->stats, "print the measured cycle cost and rate on exit");
   app.add_flag("--quiet", o->quiet, "do not log events to stderr");
+  app.add_option("--identify", o->identify,
+                 "identify the servo model of these joints and exit: servo ids or names, "
+                 "e.g. 1,2,5 or leg1.hip,leg1_knee (each moves alone, unloaded, by up to "
+                 "--identify-step from where it stands; see README.md)");
+  app.add_option("--identify-out", o->identify_out,
+                 "write --identify's TOML [servo] fragment here (default: stdout)");
+  app.add_option("--identify-step", o->plan.large_step_rad,
+                 "rad, --identify's large step (the loop must saturate on it: no-load speed)")
+      ->capture_default_str()
+      ->check(bus::FiniteRange(0.05, 1.5));
+  app.add_option("--identify-small-step", o->plan.small_step_rad,
+                 "rad, --identify's small steps (P gain) and reversal")
+      ->capture_default_str()
+      ->check(bus::FiniteRange(0.005, 0.2));
 }
 
 void FinishOptions(Options* o) {

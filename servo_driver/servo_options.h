@@ -8,6 +8,7 @@
 
 #include "bus/flags.h"
 #include "servo_driver/driver.h"
+#include "servo_driver/identify_plan.h"
 
 namespace hexapod::servo {
 
@@ -26,6 +27,9 @@ struct Options {
   bool quiet = false;
   bool allow_missing = false;
   DriverConfig driver;
+  std::string identify;      // --identify JOINTS: identify them, then exit (no LCM)
+  std::string identify_out;  // the TOML fragment's file ("" = stdout)
+  identify::PlanSettings plan;
 };
 
 /// Adds every flag of hexapod-servo to `app`, each setting a field of `o`.
