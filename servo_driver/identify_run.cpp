@@ -11,6 +11,7 @@ namespace {
 namespace xl = hexapod::xl430;
 constexpr int kMaxConsecutiveFailures = 50;
 constexpr double kSettleAtEndS = 0.3;
+constexpr int64_t kSlowReadUs = 200;  // beyond the median round trip: a late read
 // Instruction packets: Read (address, length) and Write of a 4-byte value, bytes.
 constexpr size_t kReadRequestBytes = 14, kWrite4RequestBytes = 16;
 
@@ -30,6 +31,20 @@ std::optional<int64_t> ReadField(BusClient& c, uint8_t id, const xl::Field& f) {
 
 bool WriteField(BusClient& c, uint8_t id, const xl::Field& f, int64_t value) {
   return c.Write(id, f.address, dxl::EncodeValue(value, f.size)).has_value();
+}
+
+// Reads whose round trip took much longer than usual (the process or the line was held up)
+// have an uncertain time: dropped.
+void DropSlowReads(const std::vector<int64_t>& took, Record* r) {
+  if (took.size() != r->positions.size() || took.empty()) return;
+  std::vector<int64_t> sorted = took;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const int64_t limit = sorted[sorted.size() / 2] + kSlowReadUs;
+  std::vector<TimedTicks> kept;
+  for (size_t i = 0; i < took.size(); ++i) {
+    if (took[i] <= limit) kept.push_back(r->positions[i]);
+  }
+  r->positions = std::move(kept);
 }
 
 }  // namespace
@@ -102,6 +117,7 @@ bool RunJoint(BusClient& client, ServoBus& bus, const JointCalibration& cal, con
   int64_t last_goal = start_ticks;
   int consecutive = 0;
   bool ok = true;
+  std::vector<int64_t> took;  // each read's round trip, us
   const int64_t end_us = t0 + std::llround((plan.duration_s + kSettleAtEndS) * 1e6);
   for (int64_t now = t0; now < end_us; now = bus.NowUs()) {
     const double t = (now - t0) * 1e-6;
@@ -121,7 +137,9 @@ bool RunJoint(BusClient& client, ServoBus& bus, const JointCalibration& cal, con
     }
     const int64_t before = bus.NowUs();
     if (const auto pos = ReadField(client, id, xl::kPresentPosition)) {
-      r.positions.push_back({ActedAt(client, before, bus.NowUs(), kReadRequestBytes), *pos});
+      const int64_t after = bus.NowUs();
+      r.positions.push_back({ActedAt(client, before, after, kReadRequestBytes), *pos});
+      took.push_back(after - before);
     } else {
       good = false;
     }
@@ -134,6 +152,7 @@ bool RunJoint(BusClient& client, ServoBus& bus, const JointCalibration& cal, con
     }
   }
   out->elapsed_us = bus.NowUs() - t0;
+  DropSlowReads(took, &r);
   if (!client.port_lost()) {
     WriteField(client, id, xl::kGoalPosition, start_ticks);
     if (!was_on) WriteField(client, id, xl::kTorqueEnable, 0);

@@ -32,7 +32,7 @@ endif()
 hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh TIMEOUT 300)
 
 # End to end: the real processes under hexapod-launch 
-foreach(t mission restart stop swap lan five_legs twin)
+foreach(t mission restart stop swap lan five_legs twin identify)
   hexapod_add_script_test(NAME e2e_${t}_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}_test.sh TIMEOUT 180)
 endforeach()
 
