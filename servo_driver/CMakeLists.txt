@@ -47,6 +47,8 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME servo_protocol_test SOURCES test/protocol_test.cpp LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_calibration_test SOURCES test/calibration_test.cpp LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_identify_test SOURCES test/identify_test.cpp LIBS hexapod_servo_core)
+  hexapod_add_test(NAME servo_identify_run_test SOURCES test/identify_run_test.cpp
+                   LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_driver_test SOURCES test/driver_test.cpp LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_static_load_test SOURCES emulator/test/static_load_test.cpp
     LIBS hexapod_servo_emu_core)

@@ -9,9 +9,11 @@
 //    step. Below saturation the loop is linear and shows only the product no_load_speed x P;
 //  - position_p_gain: that product over the no-load speed, the small steps;
 //  - backlash: the dead time at each reversal, the motor crossing the gap alone;
-//  - not the D gain apart from P: the model's motor has no inertia, so the loop is first
-//    order and D only stretches its time constant, as a lower P would (the fit keeps the
-//    control table's D); not the stall torque (needs a load), nor the I gain and the
+//  - hardly the D gain apart from P: the model's motor has no inertia, so the loop is first
+//    order and D mostly stretches its time constant as a lower P would (rate ~ KPP / (1 +
+//    g KPD T)); along that valley D -50 % / +50 % raise the rms by 0.07 / 0.03 encoder tick
+//    on a 0.4 tick floor, so the fit keeps the control table's D; not the stall torque
+//    (needs a load), nor the I gain and the
 //    feedforward (taken from the table), nor the controller's rate (the description's).
 
 #include <cstdint>

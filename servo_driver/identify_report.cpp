@@ -51,7 +51,8 @@ std::string ReportToml(const std::vector<JointResult>& results) {
   const double p = Median(results, [](const JointResult& r) { return r.fit.params.p_gain; });
   const double table_p = Median(results, [](const JointResult& r) { return r.run.table.p; });
   t += "# Not identified here: stall_torque (needs a load), the D gain apart from P (the\n"
-       "# model's loop is first order), position_i_gain, the feedforward, control_rate.\n";
+       "# model's loop is first order: D trades against P; the tables' D is kept),\n"
+       "# position_i_gain and the feedforward (the tables'), control_rate.\n";
   t += "[servo]\n";
   t += Format(
       "no_load_speed = %.4f     # rad/s, median of %d joint(s)\n",
