@@ -3,7 +3,7 @@
 # on it. See README.md.
 add_library(hexapod_gait_core SHARED gait_table.cpp body_motion.cpp diff_ik.cpp gait_core_config.cpp
   gait_core.cpp gait_sequences.cpp touchdown.cpp failed_legs.cpp static_stability.cpp
-  controller_config.cpp input_guard.cpp leg_monitor.cpp body_levelling.cpp controller.cpp)
+  controller_config.cpp input_guard.cpp leg_monitor.cpp body_levelling.cpp contact_estimator.cpp controller.cpp)
 target_include_directories(hexapod_gait_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_gait_core PUBLIC hexapod_robot Eigen3::Eigen)
 install(TARGETS hexapod_gait_core LIBRARY DESTINATION ${HEXAPOD_INSTALL_LIBDIR} COMPONENT common)

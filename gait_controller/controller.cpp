@@ -22,6 +22,7 @@ Controller::Controller(const RobotDescription& robot, const ControllerConfig& co
       core_((config.Validate(), robot), config.core),
       leveller_(config.levelling, 1.0 / config.core.control_rate_hz,
                 {robot.body_limit_rotation_rad[0], robot.body_limit_rotation_rad[1]}),
+      contacts_(core_.kinematics(), config.contact),
       legs_(config.legs) {
   robot_.gait.control_rate_hz = config_.core.control_rate_hz;
   max_step_rad_ = robot_.MaxJointStepRad();
@@ -118,6 +119,9 @@ void Controller::OnJointState(const JointMeasurement& m) {
   source.valid = m.valid;
   source.observed_tick = last_tick_ + 1;
   source.observed_seq = m.seq;
+  // Feet on the ground from the loads: the robot's, when it has one beside a simulator.
+  if (&source == &hw_ || !hw_.ObservedAt(last_tick_ + 1))
+    contacts_.Update(m.position, m.effort, m.valid);
   if (!std::all_of(m.valid.begin(), m.valid.end(), [](bool v) { return v; })) {
     ++rejects_["joint_state_incomplete"];
     // Touch-down confirmation goes on when only failed legs are missing.
@@ -383,6 +387,8 @@ ControllerStatus Controller::Status() const {
   }
   for (int a = 0; a < 6; ++a) s.body_offset[a] = core_.body_offset()[a];
   s.body_level = {core_.body_level()[0], core_.body_level()[1]};
+  s.foot_contact = contacts_.contacts();
+  s.foot_load_share = contacts_.shares();
   s.level_held_ticks = leveller_.held_ticks();
   s.stride_m = core_.gait().stride_m;
   s.foot_height_m = core_.gait().foot_height_m;

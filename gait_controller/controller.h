@@ -28,6 +28,7 @@
 #include <string>
 
 #include "gait_controller/body_levelling.h"
+#include "gait_controller/contact_estimator.h"
 #include "gait_controller/controller_config.h"
 #include "gait_controller/controller_io.h"
 #include "gait_controller/gait_core.h"
@@ -137,6 +138,7 @@ class Controller {
   int64_t imu_seen_tick_ = -1;  // controller tick at which the last good sample arrived
   bool imu_new_ = false;        // a good sample arrived since the last levelling step
   BodyLeveller leveller_;
+  ContactEstimator contacts_;  // feet on the ground, from the joint loads
 
   LegJointArray last_cmd_{};
   LegMonitor legs_;

@@ -39,6 +39,7 @@ void ControllerConfig::SetTimeouts(double deadman_s, double startup_window_s) {
 void ControllerConfig::Validate() const {
   core.Validate();
   levelling.Validate();
+  contact.Validate();
   if (deadman_ticks < 1) throw std::invalid_argument("deadman timeout must be at least one tick");
   if (startup_window_ticks < 0) throw std::invalid_argument("start-up window must be >= 0 ticks");
   if (controller_id == 0) throw std::invalid_argument("controller id 0 is no controller's");

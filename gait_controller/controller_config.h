@@ -4,6 +4,7 @@
 // of the controller around it.
 
 #include "gait_controller/body_levelling.h"
+#include "gait_controller/contact_estimator.h"
 #include "gait_controller/gait_core.h"
 #include "gait_controller/leg_monitor.h"
 #include "robot_model/description.h"
@@ -14,6 +15,7 @@ struct ControllerConfig {
   GaitCoreConfig core;            // rate, IK mode, gait, stand duration, rate limits
   LegMonitorConfig legs;          // lost-leg detection
   LevellingConfig levelling;      // body levelling from the IMU (off by default)
+  ContactConfig contact;          // feet on the ground from the joint loads
   int deadman_ticks = 25;         // teleop stale after this many ticks without a new seq (>= 1)
   int startup_window_ticks = 25;  // wait this long for a measured joint state (>= 0)
   bool auto_stand = false;        // stand up as soon as started, without a request

@@ -107,9 +107,11 @@ struct ControllerStatus {
   bool awaiting_touchdown = false;
   std::array<double, 3 * kNumLegs> foot_position{};  // m, per leg [x, y, z], centre frame
   std::array<double, kNumLegs> foot_error_m{};
-  std::array<double, 6> body_offset{};  // [x, y, z] m, [roll, pitch, yaw] rad
-  std::array<double, 2> body_level{};   // rad, roll and pitch levelling adds to it
-  int64_t level_held_ticks = 0;         // ticks levelling held for want of a fresh IMU sample
+  std::array<double, 6> body_offset{};        // [x, y, z] m, [roll, pitch, yaw] rad
+  std::array<double, 2> body_level{};         // rad, roll and pitch levelling adds to it
+  int64_t level_held_ticks = 0;               // ticks levelling held for want of a fresh IMU sample
+  std::array<bool, kNumLegs> foot_contact{};  // estimated from the joint loads
+  std::array<double, kNumLegs> foot_load_share{};  // upward foot force / (weight / 6)
   double stride_m = 0, foot_height_m = 0;
   std::array<bool, kNumJoints> saturated{};
   int64_t saturation_count = 0;

@@ -96,6 +96,10 @@ gait_status_t ToLcm(const ControllerStatus& s) {
   std::copy(s.body_offset.begin(), s.body_offset.end(), m.body_offset);
   std::copy(s.body_level.begin(), s.body_level.end(), m.body_level);
   m.level_held_ticks = s.level_held_ticks;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    m.foot_contact[leg] = s.foot_contact[leg];
+    m.foot_load_share[leg] = s.foot_load_share[leg];
+  }
   m.stride_m = s.stride_m;
   m.foot_height_m = s.foot_height_m;
   for (int j = 0; j < kNumJoints; ++j) m.saturated[j] = s.saturated[j];

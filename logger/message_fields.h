@@ -71,6 +71,8 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("body_offset", m.body_offset, Labels{Elements::kPose});
   v.Field("body_level", m.body_level, Labels{Elements::kRollPitch});
   v.Field("level_held_ticks", m.level_held_ticks);
+  v.Bool("foot_contact", m.foot_contact, Labels{Elements::kLegs});
+  v.Field("foot_load_share", m.foot_load_share, Labels{Elements::kLegs});
   v.Field("stride_m", m.stride_m);
   v.Field("foot_height_m", m.foot_height_m);
   v.Bool("saturated", m.saturated, Labels{Elements::kJoints});

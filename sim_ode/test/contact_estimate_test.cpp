@@ -1,0 +1,101 @@
+// Touch-down by load: the contact estimator (gait_controller/contact_estimator.h) fed the
+// simulator's joint states while the controller walks it in lockstep, against the contacts
+// of the simulator's ground truth; and the controller publishes the same estimate.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "gait_controller/contact_estimator.h"
+#include "gait_controller/controller_lcm.h"
+#include "sim_ode/sim_lcm.h"
+#include "sim_ode/simulator.h"
+
+namespace hexapod::sim {
+namespace {
+
+const RobotDescription& Robot() {
+  static const RobotDescription d = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  return d;
+}
+
+struct Record {
+  std::vector<std::array<bool, kNumLegs>> truth, estimate;
+  std::vector<std::array<double, kNumLegs>> share;
+};
+
+Record Walk(double seconds) {
+  const RobotDescription& robot = Robot();
+  Simulator sim(robot, LoadSimConfig(DefaultSimConfigPath()), StartPose::kHome);
+  gait::ControllerLcm controller(robot, gait::ControllerConfig::FromDescription(robot));
+  const RobotKinematics kin(robot);
+  gait::ContactEstimator estimator(kin, gait::ContactConfig{});
+  Record r;
+  const int64_t end = std::llround(seconds * robot.gait.control_rate_hz);
+  for (int64_t n = 0; n < end; ++n) {
+    joint_state_t state = ToJointState(sim.observation());
+    state.seq = n;
+    controller.OnJointState(state);
+    const gait::JointMeasurement m = gait::FromLcm(state);
+    estimator.Update(m.position, m.effort, m.valid);
+    r.truth.push_back(sim.observation().truth.foot_contact);
+    r.estimate.push_back(estimator.contacts());
+    r.share.push_back(estimator.shares());
+    // The controller's own estimator, fed the same states, says the same.
+    const gait_status_t st = controller.Status();
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      EXPECT_EQ(st.foot_contact[leg] != 0, r.estimate.back()[leg]);
+    teleop_cmd_t t{};
+    t.sender = "contact";
+    t.seq = n + 1;
+    t.walk_m[0] = n >= 10 ? robot.gait.stride_m : 0;
+    controller.OnTeleop(t);
+    const joint_cmd_t cmd = controller.Tick(n, SimMicros(sim.time_s()), n);
+    if (controller.started()) sim.ApplyCommand(FromLcm(cmd));
+    sim.StepPeriod();
+  }
+  return r;
+}
+
+TEST(ContactEstimateTest, TouchDownByLoadAgreesWithTheTruth) {
+  const Record r = Walk(12.0);
+  int touchdowns = 0, within_one = 0, liftoffs = 0, lift_within_one = 0, false_events = 0;
+  int64_t disagree_ticks = 0, ticks = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    auto event = [&](const std::vector<std::array<bool, kNumLegs>>& s, size_t n, bool down) {
+      return n > 0 && s[n][leg] == down && s[n - 1][leg] != down;
+    };
+    auto near = [&](const std::vector<std::array<bool, kNumLegs>>& s, size_t n, bool down,
+                    int reach) {
+      for (int d = -reach; d <= reach; ++d) {
+        const int64_t k = static_cast<int64_t>(n) + d;
+        if (k > 0 && k < static_cast<int64_t>(s.size()) && event(s, k, down)) return true;
+      }
+      return false;
+    };
+    for (size_t n = 50; n < r.truth.size(); ++n) {  // after the first second
+      ++ticks;
+      disagree_ticks += r.truth[n][leg] != r.estimate[n][leg];
+      for (bool down : {true, false}) {
+        if (event(r.truth, n, down)) {
+          (down ? touchdowns : liftoffs) += 1;
+          if (near(r.estimate, n, down, 1)) (down ? within_one : lift_within_one) += 1;
+        }
+        if (event(r.estimate, n, down) && !near(r.truth, n, down, 2)) ++false_events;
+      }
+    }
+  }
+  std::printf(
+      "touch-downs %d, by load within one tick %d; lift-offs %d, within one tick %d; "
+      "false events %d; ticks disagreeing %lld of %lld\n",
+      touchdowns, within_one, liftoffs, lift_within_one, false_events,
+      static_cast<long long>(disagree_ticks), static_cast<long long>(ticks));
+  EXPECT_GT(touchdowns, 50);
+  EXPECT_GE(within_one, 0.99 * touchdowns);  // the done-when of touch-down by load
+  EXPECT_GE(lift_within_one, 0.95 * liftoffs);
+  EXPECT_LE(false_events, 1);
+}
+
+}  // namespace
+}  // namespace hexapod::sim
