@@ -25,9 +25,9 @@ struct Record {
   std::vector<std::array<double, kNumLegs>> share;
 };
 
-Record Walk(double seconds) {
+Record Walk(double seconds, const Terrain& terrain = {}, double foot_height_m = 0) {
   const RobotDescription& robot = Robot();
-  Simulator sim(robot, LoadSimConfig(DefaultSimConfigPath()), StartPose::kHome);
+  Simulator sim(robot, LoadSimConfig(DefaultSimConfigPath()), StartPose::kHome, terrain);
   gait::ControllerLcm controller(robot, gait::ControllerConfig::FromDescription(robot));
   const RobotKinematics kin(robot);
   gait::ContactEstimator estimator(kin, gait::ContactConfig{});
@@ -50,6 +50,7 @@ Record Walk(double seconds) {
     t.sender = "contact";
     t.seq = n + 1;
     t.walk_m[0] = n >= 10 ? robot.gait.stride_m : 0;
+    t.foot_height_m = foot_height_m;  // 0: keep the description's
     controller.OnTeleop(t);
     const joint_cmd_t cmd = controller.Tick(n, SimMicros(sim.time_s()), n);
     if (controller.started()) sim.ApplyCommand(FromLcm(cmd));
@@ -58,8 +59,13 @@ Record Walk(double seconds) {
   return r;
 }
 
-TEST(ContactEstimateTest, TouchDownByLoadAgreesWithTheTruth) {
-  const Record r = Walk(12.0);
+struct Agreement {
+  int touchdowns = 0, within_one = 0, liftoffs = 0, lift_within_one = 0, false_events = 0;
+};
+
+// Touch-downs and lift-offs of the truth matched by the estimate within one tick, and
+// estimated events with no true one within two, after the first second.
+Agreement Score(const Record& r, const char* what) {
   int touchdowns = 0, within_one = 0, liftoffs = 0, lift_within_one = 0, false_events = 0;
   int64_t disagree_ticks = 0, ticks = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -87,14 +93,29 @@ TEST(ContactEstimateTest, TouchDownByLoadAgreesWithTheTruth) {
     }
   }
   std::printf(
-      "touch-downs %d, by load within one tick %d; lift-offs %d, within one tick %d; "
+      "%s: touch-downs %d, by load within one tick %d; lift-offs %d, within one tick %d; "
       "false events %d; ticks disagreeing %lld of %lld\n",
-      touchdowns, within_one, liftoffs, lift_within_one, false_events,
+      what, touchdowns, within_one, liftoffs, lift_within_one, false_events,
       static_cast<long long>(disagree_ticks), static_cast<long long>(ticks));
-  EXPECT_GT(touchdowns, 50);
-  EXPECT_GE(within_one, 0.99 * touchdowns);  // the done-when of touch-down by load
-  EXPECT_GE(lift_within_one, 0.95 * liftoffs);
-  EXPECT_LE(false_events, 1);
+  return {touchdowns, within_one, liftoffs, lift_within_one, false_events};
+}
+
+TEST(ContactEstimateTest, TouchDownByLoadAgreesWithTheTruth) {
+  const Agreement a = Score(Walk(12.0), "flat");
+  EXPECT_GT(a.touchdowns, 50);
+  EXPECT_GE(a.within_one, 0.99 * a.touchdowns);  // the done-when of touch-down by load
+  EXPECT_GE(a.lift_within_one, 0.95 * a.liftoffs);
+  EXPECT_LE(a.false_events, 1);
+}
+
+TEST(ContactEstimateTest, OnRoughGroundToo) {
+  const Terrain rough =
+      LoadTerrain(std::string(HEXAPOD_SOURCE_DIR) + "/missions/terrain/rough.toml");
+  const Agreement a = Score(Walk(14.0, rough, 0.035), "rough");
+  EXPECT_GT(a.touchdowns, 50);
+  // Measured: 98 of 124 (the true contact flickers on the bumps; 35 estimated events have no
+  // true one near). A floor against regressions, not the goal.
+  EXPECT_GE(a.within_one, 0.7 * a.touchdowns);
 }
 
 }  // namespace
