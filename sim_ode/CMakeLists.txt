@@ -31,10 +31,10 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME terrain_sim_test SOURCES test/terrain_sim_test.cpp LIBS hexapod_sim_core)
   # The controller walks the simulator over the courses of missions/terrain, in one process.
   hexapod_add_test(NAME terrain_walking_test SOURCES test/terrain_walking_test.cpp
-    LIBS hexapod_sim_lcm hexapod_controller_lcm)
+    LIBS hexapod_lockstep_walk)
   # Touch-down by load against the simulator's contacts.
   hexapod_add_test(NAME contact_estimate_test SOURCES test/contact_estimate_test.cpp
-    LIBS hexapod_sim_lcm hexapod_controller_lcm)
+    LIBS hexapod_lockstep_walk)
   hexapod_add_test(NAME sim_model_test SOURCES test/sim_model_test.cpp
     LIBS hexapod_sim_core nlohmann_json::nlohmann_json hexapod_test_support)
   add_dependencies(sim_model_test hexapod-kin)  # compared with `hexapod-kin fk`

@@ -10,6 +10,23 @@
 
 namespace hexapod::sim {
 
+joint_cmd_t LockstepTick(Simulator& sim, gait::ControllerLcm& controller, int64_t n,
+                         teleop_cmd_t teleop, int64_t* rejected) {
+  joint_state_t state = ToJointState(sim.observation());
+  state.seq = n;
+  controller.OnJointState(state);
+  imu_t imu = ToImu(sim.observation());
+  imu.seq = n;
+  controller.OnImu(imu);
+  teleop.seq = n + 1;
+  controller.OnTeleop(teleop);
+  const joint_cmd_t cmd = controller.Tick(n, SimMicros(sim.time_s()), n);
+  if (controller.started() && sim.ApplyCommand(FromLcm(cmd)) == CommandResult::kRejected)
+    ++*rejected;
+  sim.StepPeriod();
+  return cmd;
+}
+
 LockstepWalk WalkInLockstep(const RobotDescription& robot, const LockstepWalkOptions& o) {
   Simulator sim(robot, LoadSimConfig(DefaultSimConfigPath()));
   gait::ControllerConfig config = gait::ControllerConfig::FromDescription(robot);
@@ -26,19 +43,11 @@ LockstepWalk WalkInLockstep(const RobotDescription& robot, const LockstepWalkOpt
   int64_t walking_ticks = 0, swings = 0;
   for (int64_t n = 0; n < end_tick; ++n) {
     if (failed >= 0 && n == fail_tick) sim.FailLeg(failed);
-    joint_state_t state = ToJointState(sim.observation());
-    state.seq = n;
-    controller.OnJointState(state);
     teleop_cmd_t t{};
     t.sender = "lockstep-walk";
-    t.seq = n + 1;
     t.walk_m[0] = n >= 10 ? robot.gait.stride_m : 0;  // neutral first: arms the driver
-    controller.OnTeleop(t);
-    const joint_cmd_t cmd = controller.Tick(n, SimMicros(sim.time_s()), n);
+    LockstepTick(sim, controller, n, t, &r.rejected_commands);
     const gait_status_t st = controller.Status();
-    if (controller.started() && sim.ApplyCommand(FromLcm(cmd)) == CommandResult::kRejected)
-      ++r.rejected_commands;
-    sim.StepPeriod();
     const Truth& truth = sim.observation().truth;
     if (n == steady_tick) x_steady = truth.body.position.x();
     if (st.walking && r.switch_tick < 0) ++walking_ticks;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "gait_controller/controller_lcm.h"
 #include "sim_ode/simulator.h"
 
 namespace hexapod::sim {
@@ -36,5 +37,12 @@ struct LockstepWalk {
 };
 
 LockstepWalk WalkInLockstep(const RobotDescription& robot, const LockstepWalkOptions& options);
+
+/// One control period n of `controller` driving `sim` in lockstep in one process: the
+/// simulator's joint state and IMU sample to the controller (seq n), then `teleop` (seq
+/// n + 1), the tick, the command to the simulator once the controller has started, and one
+/// period. Counts a command the simulator refused in *rejected; returns the command.
+joint_cmd_t LockstepTick(Simulator& sim, gait::ControllerLcm& controller, int64_t n,
+                         teleop_cmd_t teleop, int64_t* rejected);
 
 }  // namespace hexapod::sim

@@ -9,6 +9,7 @@
 
 #include "gait_controller/contact_estimator.h"
 #include "gait_controller/controller_lcm.h"
+#include "sim_ode/lockstep_walk.h"
 #include "sim_ode/sim_lcm.h"
 #include "sim_ode/simulator.h"
 
@@ -32,30 +33,25 @@ Record Walk(double seconds, const Terrain& terrain = {}, double foot_height_m = 
   const RobotKinematics kin(robot);
   gait::ContactEstimator estimator(kin, gait::ContactConfig{});
   Record r;
+  int64_t rejected = 0;
   const int64_t end = std::llround(seconds * robot.gait.control_rate_hz);
   for (int64_t n = 0; n < end; ++n) {
-    joint_state_t state = ToJointState(sim.observation());
-    state.seq = n;
-    controller.OnJointState(state);
-    const gait::JointMeasurement m = gait::FromLcm(state);
+    const gait::JointMeasurement m = gait::FromLcm(ToJointState(sim.observation()));
     estimator.Update(m.position, m.effort, m.valid);
     r.truth.push_back(sim.observation().truth.foot_contact);
     r.estimate.push_back(estimator.contacts());
     r.share.push_back(estimator.shares());
-    // The controller's own estimator, fed the same states, says the same.
+    teleop_cmd_t t{};
+    t.sender = "contact";
+    t.walk_m[0] = n >= 10 ? robot.gait.stride_m : 0;
+    t.foot_height_m = foot_height_m;  // 0: keep the description's
+    LockstepTick(sim, controller, n, t, &rejected);
+    // The controller's own estimator, fed the same state, says the same.
     const gait_status_t st = controller.Status();
     for (int leg = 0; leg < kNumLegs; ++leg)
       EXPECT_EQ(st.foot_contact[leg] != 0, r.estimate.back()[leg]);
-    teleop_cmd_t t{};
-    t.sender = "contact";
-    t.seq = n + 1;
-    t.walk_m[0] = n >= 10 ? robot.gait.stride_m : 0;
-    t.foot_height_m = foot_height_m;  // 0: keep the description's
-    controller.OnTeleop(t);
-    const joint_cmd_t cmd = controller.Tick(n, SimMicros(sim.time_s()), n);
-    if (controller.started()) sim.ApplyCommand(FromLcm(cmd));
-    sim.StepPeriod();
   }
+  EXPECT_EQ(rejected, 0);
   return r;
 }
 

@@ -12,6 +12,7 @@
 
 #include "gait_controller/controller_lcm.h"
 #include "robot_model/attitude.h"
+#include "sim_ode/lockstep_walk.h"
 #include "sim_ode/sim_lcm.h"
 #include "sim_ode/simulator.h"
 
@@ -46,22 +47,11 @@ Walk WalkForward(const Terrain& terrain, double foot_height_m, double seconds,
   Walk w;
   const int64_t end = std::llround(seconds * robot.gait.control_rate_hz);
   for (int64_t n = 0; n < end; ++n) {
-    joint_state_t state = ToJointState(sim.observation());
-    state.seq = n;
-    controller.OnJointState(state);
-    imu_t imu = ToImu(sim.observation());
-    imu.seq = n;
-    controller.OnImu(imu);
     teleop_cmd_t t{};
     t.sender = "terrain-walk";
-    t.seq = n + 1;
     t.walk_m[0] = n >= 10 ? robot.gait.stride_m : 0;  // neutral first: arms the driver
     t.foot_height_m = foot_height_m;
-    controller.OnTeleop(t);
-    const joint_cmd_t cmd = controller.Tick(n, SimMicros(sim.time_s()), n);
-    if (controller.started() && sim.ApplyCommand(FromLcm(cmd)) == CommandResult::kRejected)
-      ++w.rejected;
-    sim.StepPeriod();
+    LockstepTick(sim, controller, n, t, &w.rejected);
     w.truth.push_back(sim.observation().truth);
   }
   w.link_contact_steps = sim.statistics().non_foot_contact_steps;
