@@ -31,6 +31,10 @@ void ControllerConfig::SetTouchdownTimeout(double seconds) {
   core.touchdown_timeout_ticks = std::max(0, TicksOf(seconds, core.control_rate_hz));
 }
 
+void ControllerConfig::SetLevelImuTimeout(double seconds) {
+  levelling.imu_timeout_ticks = std::max(1, TicksOf(seconds, core.control_rate_hz));
+}
+
 void ControllerConfig::SetTimeouts(double deadman_s, double startup_window_s) {
   SetDeadman(deadman_s);
   SetStartupWindow(startup_window_s);

@@ -44,6 +44,7 @@ struct ControllerConfig {
   void SetDeadman(double seconds);
   void SetStartupWindow(double seconds);
   void SetTouchdownTimeout(double seconds);
+  void SetLevelImuTimeout(double seconds);  // at least one tick
   void SetTimeouts(double deadman_s, double startup_window_s);
   /// Throws std::invalid_argument naming the field.
   void Validate() const;

@@ -73,10 +73,7 @@ void ApplyControllerFlags(const CLI::App& app, const ControllerFlags& f, bool on
     cfg->levelling.mode = f.level == "level" ? LevelMode::kLevel : LevelMode::kOff;
   if (apply("--level-kp")) cfg->levelling.kp = f.level_kp;
   if (apply("--level-ki")) cfg->levelling.ki_per_s = f.level_ki;
-  if (apply("--level-imu-timeout")) {
-    cfg->levelling.imu_timeout_ticks = std::max(
-        1, static_cast<int>(std::lround(f.level_imu_timeout_s * cfg->core.control_rate_hz)));
-  }
+  if (apply("--level-imu-timeout")) cfg->SetLevelImuTimeout(f.level_imu_timeout_s);
 }
 
 }  // namespace hexapod::gait
