@@ -110,7 +110,9 @@ TwinMeasure TwinComparer::Recent(double window_s) const {
   return Measure(newest_hw_us_ - std::llround(std::clamp(window_s, 0.0, 1e6) * 1e6));
 }
 
-TwinMeasure TwinComparer::Measure(int64_t from_us) const {
+TwinMeasure TwinComparer::WholeRunAtZeroLag() const { return Measure(INT64_MIN, false); }
+
+TwinMeasure TwinComparer::Measure(int64_t from_us, bool with_lag) const {
   TwinMeasure m;
   const std::vector<Sample>& sim = sim_samples_;
   const std::span<const Sample> hw(
@@ -154,7 +156,7 @@ TwinMeasure TwinComparer::Measure(int64_t from_us) const {
     m.swing_samples += swing[j].n;
   }
   m.rms_rad = total_n ? std::sqrt(total_sq / total_n) : 0;
-  if (total_n == 0) return m;
+  if (total_n == 0 || !with_lag) return m;
 
   // Lag: the cross-correlation of hardware(t) and simulator(t - lag), on a grid, then a
   // parabola through the best point and its neighbours. Per joint, the covariance divided

@@ -75,6 +75,9 @@ class TwinComparer {
   /// The measured comparison of the hardware samples in the last `window_s` of command time
   /// (up to the newest one): what the live divergence figure shows.
   TwinMeasure Recent(double window_s) const;
+  /// The whole run's figures at zero lag only (rms, max, per joint and phase): what the live
+  /// figure needs of it, without the lag search over the whole history.
+  TwinMeasure WholeRunAtZeroLag() const;
   /// Command time of the newest hardware sample, microseconds; -1 before any.
   int64_t newest_hardware_us() const { return newest_hw_us_; }
   /// States not kept because max_samples was reached.
@@ -90,7 +93,8 @@ class TwinComparer {
   void Compare(const joint_state_t& sim, const joint_state_t& hw);
   void Keep(const joint_state_t& state, std::vector<Sample>* samples);
   // The measured comparison of the hardware samples at or after `from_us`.
-  TwinMeasure Measure(int64_t from_us) const;
+  // Without `with_lag`, the lag, the offsets and the rest after them stay zero.
+  TwinMeasure Measure(int64_t from_us, bool with_lag = true) const;
 
   TwinConfig config_;
   // Most recent state of each source per command tick, kept for the last few ticks only.

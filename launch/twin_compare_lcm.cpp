@@ -10,8 +10,8 @@ void AddPhase(const gait_status_t& status, TwinComparer* comparer) {
   comparer->AddPhase(status.tick, lifted);
 }
 
-twin_divergence_t ToDivergence(const TwinComparer& comparer, const TwinStats& run, double window_s,
-                               int64_t rejected) {
+twin_divergence_t ToDivergence(const TwinComparer& comparer, double window_s, int64_t rejected) {
+  const TwinMeasure run = comparer.WholeRunAtZeroLag();
   const TwinMeasure recent = comparer.Recent(window_s);
   twin_divergence_t m{};
   m.utime = comparer.newest_hardware_us();
@@ -22,8 +22,8 @@ twin_divergence_t ToDivergence(const TwinComparer& comparer, const TwinStats& ru
   m.worst_joint = static_cast<int8_t>(recent.worst_joint);
   m.lag_s = recent.lag_s;
   for (int j = 0; j < kNumJoints; ++j) m.rms_per_joint_rad[j] = recent.rms_per_joint_rad[j];
-  m.run_rms_rad = run.measured.rms_rad;
-  m.run_max_abs_rad = run.measured.max_abs_rad;
+  m.run_rms_rad = run.rms_rad;
+  m.run_max_abs_rad = run.max_abs_rad;
   m.rejected = rejected;
   return m;
 }

@@ -15,8 +15,7 @@ namespace hexapod::launch {
 void AddPhase(const gait_status_t& status, TwinComparer* comparer);
 
 /// The live divergence message (seq left 0 for the publisher): the figures over the last
-/// `window_s` of command time, and those of the whole run.
-twin_divergence_t ToDivergence(const TwinComparer& comparer, const TwinStats& run, double window_s,
-                               int64_t rejected);
+/// `window_s` of command time, and the whole run's rms and max.
+twin_divergence_t ToDivergence(const TwinComparer& comparer, double window_s, int64_t rejected);
 
 }  // namespace hexapod::launch

@@ -160,17 +160,14 @@ int main(int argc, char** argv) {
   while (!hexapod::bus::StopRequested()) {
     hexapod::bus::HandleFor(*lcm, 100);
     const int64_t now = hexapod::bus::MonotonicMicros();
-    if (now >= next_publish || now >= next_report) {
-      const TwinStats s = comparer.Stats();
-      if (now >= next_publish && comparer.newest_hardware_us() >= 0) {
-        divergence.Publish(
-            hexapod::launch::ToDivergence(comparer, s, window_s, states.undecodable()));
-      }
-      if (now >= next_report) {
-        Print(s, states.undecodable());
-        next_report = now + static_cast<int64_t>(report_period_s * 1e6);
-      }
-      if (now >= next_publish) next_publish = now + kPublishPeriodUs;
+    if (now >= next_publish) {
+      if (comparer.newest_hardware_us() >= 0)
+        divergence.Publish(hexapod::launch::ToDivergence(comparer, window_s, states.undecodable()));
+      next_publish = now + kPublishPeriodUs;
+    }
+    if (now >= next_report) {
+      Print(comparer.Stats(), states.undecodable());
+      next_report = now + static_cast<int64_t>(report_period_s * 1e6);
     }
     if (duration_s > 0 && now - start > duration_s * 1e6) break;
   }

@@ -178,6 +178,10 @@ TEST(TwinCompareTest, RecentCoversOnlyTheLastWindowAndNamesTheWorstJoint) {
   const TwinMeasure run = c.Stats().measured;
   EXPECT_NEAR(run.max_abs_rad, 0.1, 1e-3);
   EXPECT_EQ(run.worst_joint, 7);
+  // The live figure's whole-run part: the same zero-lag figures, without the lag search.
+  EXPECT_EQ(c.WholeRunAtZeroLag().rms_rad, run.rms_rad);
+  EXPECT_EQ(c.WholeRunAtZeroLag().max_abs_rad, run.max_abs_rad);
+  EXPECT_EQ(c.WholeRunAtZeroLag().lag_s, 0.0);
   const TwinMeasure recent = c.Recent(1.0);
   EXPECT_LT(recent.max_abs_rad, 1e-3);  // interpolation only
   EXPECT_NEAR(recent.samples, 100, 2);  // 1 s of 100 Hz hardware states
