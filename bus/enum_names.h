@@ -55,13 +55,21 @@ inline std::string JointSourceName(int source) {
   return "source " + std::to_string(source);
 }
 
-/// gait_config_t::ik_mode: "closed loop", "open loop".
+/// gait_config_t::level_mode: "off", "level".
 inline std::string LevelModeName(int level_mode) {
   if (level_mode == gait_config_t::LEVEL_OFF) return "off";
   if (level_mode == gait_config_t::LEVEL_IMU) return "level";
   return "level mode " + std::to_string(level_mode);
 }
 
+/// gait_config_t::footing: "blind", "adaptive".
+inline std::string FootingName(int footing) {
+  if (footing == gait_config_t::FOOTING_BLIND) return "blind";
+  if (footing == gait_config_t::FOOTING_ADAPTIVE) return "adaptive";
+  return "footing " + std::to_string(footing);
+}
+
+/// gait_config_t::ik_mode: "closed loop", "open loop".
 inline std::string IkModeName(int ik_mode) {
   if (ik_mode == gait_config_t::IK_CLOSED_LOOP) return "closed loop";
   if (ik_mode == gait_config_t::IK_OPEN_LOOP) return "open loop";

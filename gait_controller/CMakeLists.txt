@@ -2,7 +2,7 @@
 # (hexapod_gait_core), the Controller every consumer uses, and the processes and tools built
 # on it. See README.md.
 add_library(hexapod_gait_core SHARED gait_table.cpp body_motion.cpp diff_ik.cpp gait_core_config.cpp
-  gait_core.cpp gait_sequences.cpp touchdown.cpp failed_legs.cpp static_stability.cpp
+  gait_core.cpp gait_sequences.cpp touchdown.cpp footing.cpp failed_legs.cpp static_stability.cpp
   controller_config.cpp input_guard.cpp leg_monitor.cpp body_levelling.cpp contact_estimator.cpp controller.cpp)
 target_include_directories(hexapod_gait_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexapod_gait_core PUBLIC hexapod_robot Eigen3::Eigen)
@@ -17,6 +17,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME body_motion_test SOURCES test/body_motion_test.cpp LIBS hexapod_gait_core)
   hexapod_add_test(NAME diff_ik_test SOURCES test/diff_ik_test.cpp LIBS hexapod_gait_core)
   hexapod_add_test(NAME gait_core_test SOURCES test/gait_core_test.cpp LIBS hexapod_gait_core)
+  hexapod_add_test(NAME footing_test SOURCES test/footing_test.cpp LIBS hexapod_gait_core)
   hexapod_add_test(NAME static_stability_test SOURCES test/static_stability_test.cpp
                    LIBS hexapod_gait_core)
   hexapod_add_test(NAME leg_monitor_test SOURCES test/leg_monitor_test.cpp LIBS hexapod_gait_core)

@@ -17,7 +17,7 @@
 namespace hexapod::gait {
 
 enum class LevelMode {
-  kOff,    // the paper's body: parallel to the stance feet
+  kOff,    // the paper's body: parallel to the feet on the ground (GaitCore::GroundPlaneAttitude)
   kLevel,  // roll and pitch from the IMU held level (plus the operator's offset)
 };
 

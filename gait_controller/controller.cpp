@@ -162,6 +162,14 @@ void Controller::Level(int64_t tick) {
     core_.SetLevelling(Eigen::Vector2d::Zero());
     return;
   }
+  if (leveller_.config().mode == LevelMode::kOff) {
+    // Parallel to the feet on the ground: with blind footing they stand on the plane the gait
+    // put them on, which the body is parallel to already; with adaptive footing on the plane
+    // through where they touched.
+    const bool adaptive = config_.core.footing == Footing::kAdaptive;
+    core_.SetLevelling(adaptive ? core_.GroundPlaneAttitude() : Eigen::Vector2d::Zero());
+    return;
+  }
   // Each sample is used once; between samples, and once they are stale (counted), the
   // correction holds.
   const bool stale =
@@ -220,8 +228,8 @@ JointTargets Controller::Tick(int64_t tick, int64_t utime, int64_t state_tick) {
   // logger before this command may have reached the controller only after its tick).
   out.sim_state_seq = sim_.seq.last();
   out.hw_state_seq = hw_.seq.last();
-  // The IMU sample levelling had; -1 without levelling, which reads none.
-  out.imu_seq = config_.levelling.mode == LevelMode::kOff ? -1 : imu_seq_.last();
+  // The IMU sample levelling had; -1 without IMU levelling, which reads none.
+  out.imu_seq = config_.levelling.mode == LevelMode::kLevel ? imu_seq_.last() : -1;
   out.torque_enable = true;
 
   if (!started_) {
@@ -294,6 +302,7 @@ void Controller::StepCore(int64_t tick) {
   // tick (lockstep) or of the last two periods (wall clock); the real robot's when it has
   // one, so that a twin simulator beside it does not decide when the robot steps.
   core_.SetMeasured(hw_.FreshAt(tick) ? &hw_.q : sim_.FreshAt(tick) ? &sim_.q : nullptr);
+  core_.SetContacts(contacts_.contacts());
   Level(tick);
   core_.Step(move ? MotionOf(active_) : MotionCommand{});
   if (deadman_) {
@@ -396,6 +405,10 @@ ControllerStatus Controller::Status() const {
   s.awaiting_touchdown = !estop_ && core_.awaiting_touchdown();  // the core does not step in e-stop
   s.touchdown_wait_count = core_.touchdown_wait_count();
   s.touchdown_timeout_count = core_.touchdown_timeout_count();
+  s.early_touchdown_count = core_.early_touchdown_count();
+  s.blocked_touchdown_count = core_.blocked_touchdown_count();
+  s.search_limit_count = core_.search_limit_count();
+  s.ground_height_m = core_.ground_height();
   s.stability_margin_m = core_.stability_margin();
   for (int i = 0; i < kNumLegs; ++i) {
     s.leg_failed[i] = legs_.failed()[i];

@@ -36,9 +36,9 @@ void AddControllerFlags(CLI::App& app, ControllerFlags* f) {
                "re-centre the stance while walking (default); --no-recentre: the paper's "
                "Table II alone (the stance drifts when the walk vector or yaw rate changes)");
   app.add_option("--level", f->level,
-                 "body attitude: off (default, the paper's: parallel to the stance feet) or "
-                 "level (roll and pitch held level from HEXAPOD_IMU, teleop body commands on "
-                 "top)")
+                 "body attitude: off (default, the paper's: parallel to the feet on the ground; "
+                 "with --footing adaptive, to the plane through where they touched) or level "
+                 "(roll and pitch held level from HEXAPOD_IMU); teleop body commands on top")
       ->check(CLI::IsMember({"off", "level"}))
       ->capture_default_str();
   app.add_option("--level-kp", f->level_kp, "levelling's proportional gain")
@@ -50,6 +50,20 @@ void AddControllerFlags(CLI::App& app, ControllerFlags* f) {
   app.add_option("--level-imu-timeout", f->level_imu_timeout_s,
                  "seconds after which an IMU sample is stale: levelling holds its correction")
       ->check(bus::FiniteRange(0.001, 10.0))
+      ->capture_default_str();
+  app.add_option("--footing", f->footing,
+                 "where a swing puts its feet down: blind (default, the paper's: at the height "
+                 "it lifted from) or adaptive (where the feet's loads say the ground is; the "
+                 "body follows the ground's height)")
+      ->check(CLI::IsMember({"blind", "adaptive"}))
+      ->capture_default_str();
+  app.add_option("--search-depth", f->search_depth_m,
+                 "adaptive footing: metres a foot still in the air at its nominal landing "
+                 "height goes on down")
+      ->check(bus::FiniteRange(0.0, 0.2))
+      ->capture_default_str();
+  app.add_option("--search-speed", f->search_speed_m_s, "adaptive footing: how fast, m/s")
+      ->check(bus::FiniteRange(0.01, 2.0))
       ->capture_default_str();
 }
 
@@ -74,6 +88,10 @@ void ApplyControllerFlags(const CLI::App& app, const ControllerFlags& f, bool on
   if (apply("--level-kp")) cfg->levelling.kp = f.level_kp;
   if (apply("--level-ki")) cfg->levelling.ki_per_s = f.level_ki;
   if (apply("--level-imu-timeout")) cfg->SetLevelImuTimeout(f.level_imu_timeout_s);
+  if (apply("--footing"))
+    cfg->core.footing = f.footing == "adaptive" ? Footing::kAdaptive : Footing::kBlind;
+  if (apply("--search-depth")) cfg->core.search_depth_m = f.search_depth_m;
+  if (apply("--search-speed")) cfg->core.search_speed_m_s = f.search_speed_m_s;
 }
 
 }  // namespace hexapod::gait

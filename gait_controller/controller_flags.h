@@ -23,11 +23,15 @@ struct ControllerFlags {
   double level_kp = LevellingConfig{}.kp;
   double level_ki = LevellingConfig{}.ki_per_s;
   double level_imu_timeout_s = 0.1;
+  std::string footing = "blind";
+  double search_depth_m = GaitCoreConfig{}.search_depth_m;
+  double search_speed_m_s = GaitCoreConfig{}.search_speed_m_s;
 };
 
 /// Adds --rate, --ik-mode, --auto-stand/--no-auto-stand, --deadman, --startup-window,
 /// --touchdown-timeout, --touchdown-tolerance, --recentre/--no-recentre and the levelling's
-/// --level, --level-kp, --level-ki, --level-imu-timeout, writing to *flags.
+/// --level, --level-kp, --level-ki, --level-imu-timeout, and the footing's --footing,
+/// --search-depth, --search-speed, writing to *flags.
 void AddControllerFlags(CLI::App& app, ControllerFlags* flags);
 
 /// The description with --rate applied (when given).

@@ -117,6 +117,9 @@ struct ControllerStatus {
   int64_t saturation_count = 0;
   int64_t touchdown_wait_count = 0;
   int64_t touchdown_timeout_count = 0;
+  int64_t early_touchdown_count = 0, blocked_touchdown_count = 0;  // adaptive footing
+  int64_t search_limit_count = 0;
+  double ground_height_m = 0;
   double stability_margin_m = 0;  // of the commanded stance (static_stability.h)
   std::array<bool, kNumLegs> leg_failed{};
   std::array<std::string, kNumLegs> leg_failure{};  // why, "" when not failed

@@ -106,6 +106,10 @@ gait_status_t ToLcm(const ControllerStatus& s) {
   m.saturation_count = s.saturation_count;
   m.touchdown_wait_count = s.touchdown_wait_count;
   m.touchdown_timeout_count = s.touchdown_timeout_count;
+  m.early_touchdown_count = s.early_touchdown_count;
+  m.blocked_touchdown_count = s.blocked_touchdown_count;
+  m.search_limit_count = s.search_limit_count;
+  m.ground_height_m = s.ground_height_m;
   m.stability_margin_m = s.stability_margin_m;
   for (int i = 0; i < kNumLegs; ++i) {
     m.leg_failed[i] = s.leg_failed[i];
@@ -140,6 +144,10 @@ gait_config_t ConfigMessage(const ControllerConfig& c) {
   m.level_kp = c.levelling.kp;
   m.level_ki = c.levelling.ki_per_s;
   m.level_imu_timeout_ticks = c.levelling.imu_timeout_ticks;
+  m.footing = c.core.footing == Footing::kAdaptive ? gait_config_t::FOOTING_ADAPTIVE
+                                                   : gait_config_t::FOOTING_BLIND;
+  m.search_depth_m = c.core.search_depth_m;
+  m.search_speed_m_s = c.core.search_speed_m_s;
   return m;
 }
 
@@ -155,6 +163,10 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
   }
   if (m.level_mode != gait_config_t::LEVEL_OFF && m.level_mode != gait_config_t::LEVEL_IMU) {
     if (why) *why = "level_mode " + std::to_string(m.level_mode);
+    return false;
+  }
+  if (m.footing != gait_config_t::FOOTING_BLIND && m.footing != gait_config_t::FOOTING_ADAPTIVE) {
+    if (why) *why = "footing " + std::to_string(m.footing);
     return false;
   }
   if (m.control_rate_hz != c.core.control_rate_hz) {
@@ -178,6 +190,10 @@ bool ApplyConfigMessage(const gait_config_t& m, ControllerConfig* config, std::s
   c.levelling.kp = m.level_kp;
   c.levelling.ki_per_s = m.level_ki;
   c.levelling.imu_timeout_ticks = m.level_imu_timeout_ticks;
+  c.core.footing =
+      m.footing == gait_config_t::FOOTING_ADAPTIVE ? Footing::kAdaptive : Footing::kBlind;
+  c.core.search_depth_m = m.search_depth_m;
+  c.core.search_speed_m_s = m.search_speed_m_s;
   try {
     c.Validate();
   } catch (const std::invalid_argument& e) {

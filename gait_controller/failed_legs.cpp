@@ -87,6 +87,7 @@ void GaitCore::HoldFailedLegs() {
 Eigen::Isometry3d GaitCore::ToNeutral() const {
   BodyOffset offset = s_.offset;
   offset.head<3>() += s_.support_shift;
+  offset[2] += s_.ground_height;
   offset.segment<2>(3) += s_.level;
   return BodyOffsetPose(offset);
 }

@@ -85,6 +85,8 @@ void GaitCore::Reset(const LegJointArray& q, Mode mode) {
   s_.support_shift.setZero();
   s_.level.setZero();
   s_.level_goal.setZero();
+  s_.ground_height = 0;
+  s_.contact.fill(false);
   RefreshTargets();
   UpdateStabilityMargin();
 }
@@ -153,15 +155,25 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
   const double max_shift = model_.config.support_shift_speed_m_s * model_.dt;
   shift = to_goal.norm() <= max_shift ? shift_goal
                                       : Eigen::Vector3d(shift + to_goal.normalized() * max_shift);
-  // Levelling turns it on top of both, towards its goal.
+  // Adaptive footing raises and lowers it with the ground under the feet (footing.cpp).
+  double ground = s_.ground_height;
+  if (model_.config.footing == Footing::kAdaptive && !to_neutral) {
+    const double max_rise = model_.config.max_body_speed_m_s * model_.dt;
+    ground += std::clamp(GroundHeightGoal() - ground, -max_rise, max_rise);
+  }
+  // Levelling turns it on top of them, towards its goal.
   const Eigen::Vector2d level_goal = to_neutral ? Eigen::Vector2d::Zero() : s_.level_goal;
   Eigen::Vector2d level = s_.level;
   const double max_turn = model_.config.max_body_rate_rad_s * model_.dt;
   for (int a = 0; a < 2; ++a) level[a] += std::clamp(level_goal[a] - level[a], -max_turn, max_turn);
-  if (next == s_.offset && shift == s_.support_shift && level == s_.level) return;
+  if (next == s_.offset && shift == s_.support_shift && level == s_.level &&
+      ground == s_.ground_height)
+    return;
   BodyOffset from = s_.offset, to = next;
   from.head<3>() += s_.support_shift;
   to.head<3>() += shift;
+  from[2] += s_.ground_height;
+  to[2] += ground;
   from.segment<2>(3) += s_.level;
   to.segment<2>(3) += level;
   // The body moves by T_b (old body frame -> new); planted feet by its inverse.
@@ -182,6 +194,7 @@ void GaitCore::BodyStep(const MotionCommand& c, bool to_neutral) {
   s_.offset = next;
   s_.support_shift = shift;
   s_.level = level;
+  s_.ground_height = ground;
 }
 
 void GaitCore::SetLevelling(const Eigen::Vector2d& roll_pitch) {
@@ -207,7 +220,7 @@ void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {
       const Eigen::Isometry3d neutral_to_c = ToNeutral().inverse();
       const double budget = model_.config.recentre_step_fraction * s_.gait.stride_m * fl;
       for (int i = 0; i < kNumLegs; ++i) {
-        if (!s_.swing.legs[i]) {
+        if (!s_.swing.legs[i] || s_.swing.landed[i]) {  // landed: on the ground, with the stance
           if (!s_.failed[i]) s_.anchor[i] = push.Apply(s_.anchor[i]);
           continue;
         }
@@ -234,7 +247,7 @@ void GaitCore::SwingSubStep(const Eigen::Vector2d& v, double psi) {
     }
   }
   for (int i = 0; i < kNumLegs; ++i) {
-    if (!s_.swing.legs[i]) continue;
+    if (!s_.swing.legs[i] || s_.swing.landed[i]) continue;
     s_.height[i] = FootHeightAfter(k, km, s_.swing.lift_mag);  // Eq. 4 in closed form: 0 at k_max
     s_.lifted[i] = true;  // in the air during this tick (lift-off at k = 0 .. touch-down at k_max)
   }
@@ -280,8 +293,9 @@ void GaitCore::Step(const MotionCommand& command) {
   // A swing whose touch-down was the last tick's sub-step ends now, unless its feet are
   // measured still above the ground they were sent to (touch-down confirmation).
   s_.awaiting_touchdown = false;
+  DetectLanding();
   if (s_.swing.active && s_.swing.k >= s_.swing.k_max) {
-    if (AwaitTouchdown()) {
+    if (FeelsGround() ? SearchForGround() : AwaitTouchdown()) {
       s_.awaiting_touchdown = true;
       ++s_.touchdown_waited;
       ++s_.touchdown_wait_count;

@@ -60,6 +60,12 @@ struct Swing {
   double lift_mag = 0;
   // kReplace: anchors at lift-off and at touch-down (zeroed: Eigen leaves them unset).
   FootArray start = ZeroFeet(), goal = ZeroFeet();
+  // Adaptive footing (footing.cpp): the foot's contact has gone since lift-off; it is down;
+  // how far below its nominal landing height it has searched, m.
+  std::array<bool, kNumLegs> left_ground{}, landed{};
+  std::array<double, kNumLegs> searched{};
+  std::array<double, kNumLegs> measured_before{};  // the foot's measured height, last tick
+  std::array<int, kNumLegs> blocked_ticks{};       // ticks the search found it stopped
 };
 enum class ActionKind { kJointRamp, kBodyHeight, kReplace, kFinishSwing, kBodyNeutral };
 struct Action {
@@ -95,6 +101,11 @@ struct GaitState {
   bool awaiting_touchdown = false;
   int touchdown_waited = 0;  // ticks waited at the end of the current swing
   int64_t touchdown_wait_count = 0, touchdown_timeout_count = 0;
+  std::array<bool, kNumLegs> contact{};  // the contact estimate for the next Step
+  double ground_height = 0;  // m, the body raised with the ground under the feet (adaptive)
+  // Feet, adaptive footing: stopped early by their load, found stopped by the position error
+  // while searching, at the search's limit.
+  int64_t early_touchdown_count = 0, blocked_touchdown_count = 0, search_limit_count = 0;
 
   std::vector<Action> sequence;
   size_t action = 0;
@@ -138,6 +149,10 @@ class GaitCore {
   /// there is no fresh measurement. The pointer is not kept.
   void SetMeasured(const LegJointArray* q);
 
+  /// Each foot's contact as the loads say (contact_estimator.h), for the next Step: adaptive
+  /// footing uses it while the measurement is fresh (SetMeasured).
+  void SetContacts(const std::array<bool, kNumLegs>& contact) { s_.contact = contact; }
+
   /// Marks legs failed (or, all false, none). A failed leg stops swinging and pushing at
   /// once, rises `failed_leg_lift_m` above its home foot position and is held there; the next
   /// swing starts the five-leg gait without it (FiveLegGait), the body shifts towards the
@@ -171,6 +186,17 @@ class GaitCore {
   bool awaiting_touchdown() const { return s_.awaiting_touchdown; }
   int64_t touchdown_wait_count() const { return s_.touchdown_wait_count; }        // ticks waited
   int64_t touchdown_timeout_count() const { return s_.touchdown_timeout_count; }  // gave up
+  /// Adaptive footing: feet stopped before their nominal landing height, feet that reached the
+  /// search depth without touching, and the body's height with the ground under it (m).
+  int64_t early_touchdown_count() const { return s_.early_touchdown_count; }
+  int64_t search_limit_count() const { return s_.search_limit_count; }
+  int64_t blocked_touchdown_count() const { return s_.blocked_touchdown_count; }
+  double ground_height() const { return s_.ground_height; }
+  /// The roll and pitch (rad) that put the body parallel to the least-squares plane through
+  /// the feet on the ground, in the neutral frame; zero when they span no plane (footing.cpp).
+  /// The neutral frame moves with the levelling, so a foot's place in it does not: this is the
+  /// ground's attitude itself, a goal for SetLevelling.
+  Eigen::Vector2d GroundPlaneAttitude() const;
   const GaitTable& table() const { return *s_.table; }
   const GaitParams& gait() const { return s_.gait; }
   /// The gait in force after the next swing boundary (the pending change, else gait()).
@@ -207,6 +233,13 @@ class GaitCore {
   void StartSequence(Mode mode, std::vector<internal::Action> actions);
   void RefreshTargets();
   bool AwaitTouchdown();  // at the end of a swing: wait one more tick for its feet? (touchdown.cpp)
+  // Adaptive footing (footing.cpp).
+  bool FeelsGround() const;  // adaptive footing, with a fresh measurement, in a walking swing
+  void DetectLanding();      // before a sub-step: feet whose loads say they are down stop
+  bool SearchForGround();    // at the end of a swing: lower the feet still in the air one tick?
+  bool OnGround(int leg) const;
+  double LandingHeight(int leg) const;  // the anchor's height for a foot that touched
+  double GroundHeightGoal() const;
   // Failed legs (failed_legs.cpp).
   const GaitTable& TableInForce() const;
   Eigen::Vector3d SupportShiftGoal() const;

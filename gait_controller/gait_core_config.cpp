@@ -61,6 +61,10 @@ void GaitCoreConfig::Validate() const {
       fail("failed-leg lift, speeds and shift factor must be in 0..10");
   if (!(std::isfinite(failed_body_raise_m) && std::abs(failed_body_raise_m) <= 0.1))
     fail("failed-leg body raise must be in -0.1..0.1 m");
+  if (!(std::isfinite(search_depth_m) && search_depth_m >= 0 && search_depth_m <= 0.2))
+    fail("search depth must be in 0..0.2 m, got " + std::to_string(search_depth_m));
+  if (!(std::isfinite(search_speed_m_s) && search_speed_m_s > 0 && search_speed_m_s <= 2))
+    fail("search speed must be in (0, 2] m/s, got " + std::to_string(search_speed_m_s));
 }
 
 }  // namespace hexapod::gait

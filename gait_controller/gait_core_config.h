@@ -24,6 +24,12 @@ inline FootArray ZeroFeet() {
 
 enum class Mode { kResting, kStandingUp, kStanding, kSittingDown };
 
+/// Where a walking swing puts its feet down (footing.cpp).
+enum class Footing {
+  kBlind,     // the paper's: at the height it lifted from, after Eq. 4's k_max sub-steps
+  kAdaptive,  // where the feet's loads say the ground is; the body follows the ground's height
+};
+
 const char* ModeName(Mode mode);
 
 /// What the driver asks for in one tick, SI units, centre frame. Non-finite values are
@@ -94,6 +100,15 @@ struct GaitCoreConfig {
   /// with the body at home height, a dead front leg's femur and tibia drag on the ground in
   /// front of the other feet (failed_legs.cpp, gait_controller/README.md).
   double failed_body_raise_m = 0.05;
+  /// Adaptive footing (footing.cpp), with a fresh measurement; blind without one. A walking
+  /// swing's foot that the contact estimate puts on the ground in Eq. 4's descending half
+  /// stops there. One still in the air at its nominal landing height goes on down at
+  /// `search_speed_m_s` for at most `search_depth_m`; the swing ends when all its feet are
+  /// down or at that depth. The body rises and lowers, at max_body_speed_m_s, with the mean
+  /// height of the feet on the ground.
+  Footing footing = Footing::kBlind;
+  double search_depth_m = 0.04;    // below the nominal landing height (>= 0)
+  double search_speed_m_s = 0.15;  // (> 0)
 
   /// Defaults from the description: rate, gait, stand duration, servo step.
   static GaitCoreConfig FromDescription(const RobotDescription& robot);

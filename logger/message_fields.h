@@ -79,6 +79,10 @@ void VisitFields(const gait_status_t& m, V& v) {
   v.Field("saturation_count", m.saturation_count);
   v.Field("touchdown_wait_count", m.touchdown_wait_count);
   v.Field("touchdown_timeout_count", m.touchdown_timeout_count);
+  v.Field("early_touchdown_count", m.early_touchdown_count);
+  v.Field("blocked_touchdown_count", m.blocked_touchdown_count);
+  v.Field("search_limit_count", m.search_limit_count);
+  v.Field("ground_height_m", m.ground_height_m);
   v.Field("stability_margin_m", m.stability_margin_m);
   v.Bool("leg_failed", m.leg_failed, Labels{Elements::kLegs});
   v.Field("leg_failure", m.leg_failure, Labels{Elements::kLegs});
@@ -111,6 +115,9 @@ void VisitFields(const gait_config_t& m, V& v) {
   v.Field("level_kp", m.level_kp);
   v.Field("level_ki", m.level_ki);
   v.Field("level_imu_timeout_ticks", m.level_imu_timeout_ticks);
+  v.Field("footing", m.footing, Labels{.value_name = bus::FootingName});
+  v.Field("search_depth_m", m.search_depth_m);
+  v.Field("search_speed_m_s", m.search_speed_m_s);
   v.Bool("auth_required", m.auth_required);
   v.Field("auth_key_id", m.auth_key_id);
 }

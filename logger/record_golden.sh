@@ -15,7 +15,7 @@ if [ -z "${HEXAPOD_IN_NETNS:-}" ]; then
   exec "$root/tools/netns-run" "$0" "$build" "$@"
 fi
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(walk_straight turn body_manipulation direction_change deadman wall_clock paper_flags levelling)
+[ ${#names[@]} -gt 0 ] || names=(walk_straight turn body_manipulation direction_change deadman wall_clock paper_flags levelling adaptive)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for name in "${names[@]}"; do
@@ -25,6 +25,10 @@ for name in "${names[@]}"; do
   gait_flags=()
   [ "$name" = paper_flags ] && gait_flags=(--ik-mode open --no-recentre --touchdown-timeout 0)
   [ "$name" = levelling ] && gait_flags=(--level level)
+  [ "$name" = adaptive ] && gait_flags=(--footing adaptive)
+  # The simulator's ground: flat, except the adaptive footing's step.
+  sim_flags=()
+  [ "$name" = adaptive ] && sim_flags=(--terrain "$root/logger/golden/adaptive.toml")
   # Only what replay needs, except one log that keeps more for the plots.
   # (HEXAPOD_GAIT_CONFIG: the controller's settings, which replay takes from the log.)
   channels='HEXAPOD_(TELEOP|JOINT_CMD|JOINT_STATE|GAIT_CONFIG)'
@@ -60,7 +64,7 @@ for name in "${names[@]}"; do
     "$build/bin/hexapod-gait" --lockstep "${gait_flags[@]}" 2>"$work/gait.err" &
     gait=$!
     sleep 0.5
-    "$build/bin/hexapod-sim" --lockstep --quiet --start home --duration "$duration"
+    "$build/bin/hexapod-sim" --lockstep --quiet --start home --duration "$duration" "${sim_flags[@]}"
   fi
   wait "$driver"
   # Lockstep: the controller's answer to the simulator's last state. The teleop has ended,

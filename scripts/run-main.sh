@@ -9,6 +9,8 @@
 #   scripts/run-main.sh --gamepad   always live from the gamepad
 #   ... --terrain FILE              on that terrain (missions/terrain/*.toml), e.g.
 #   scripts/run-main.sh --mission missions/terrain/step.txt --terrain missions/terrain/step.toml
+#   ... --footing adaptive          feet put down where their loads find the ground
+#   ... --level level               body held level from the IMU
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -16,8 +18,10 @@ cd "$root"
 mode=auto
 script="$root/missions/demo.txt"
 terrain=""
+footing=blind
+level=off
 args=("$@")
-usage="usage: scripts/run-main.sh [--mission [FILE] | --gamepad] [--terrain FILE]"
+usage="usage: scripts/run-main.sh [--mission [FILE] | --gamepad] [--terrain FILE] [--footing blind|adaptive] [--level off|level]"
 while [ $# -gt 0 ]; do
   case "$1" in
     --mission) mode=mission
@@ -25,6 +29,8 @@ while [ $# -gt 0 ]; do
     --gamepad) mode=gamepad ;;
     --terrain) [ -n "${2:-}" ] || { echo "$usage" >&2; exit 2; }
       terrain=$(realpath "$2"); shift ;;
+    --footing) case "${2:-}" in blind|adaptive) footing=$2; shift ;; *) echo "$usage" >&2; exit 2 ;; esac ;;
+    --level) case "${2:-}" in off|level) level=$2; shift ;; *) echo "$usage" >&2; exit 2 ;; esac ;;
     *) echo "$usage" >&2; exit 2 ;;
   esac
   shift
@@ -52,12 +58,13 @@ mkdir -p "$out"
 echo "main job: $mode run, output in $out"
 if [ "$mode" = gamepad ]; then
   echo "driving live: see teleop/README.md for the controls; Ctrl-C ends the run"
-  "$bin/hexapod-launch" sim --var log_dir="$out" --var terrain="$terrain" 2>&1 | tee "$out/launch.log" || true
+  "$bin/hexapod-launch" sim --var log_dir="$out" --var terrain="$terrain" \
+    --var footing="$footing" --var level="$level" 2>&1 | tee "$out/launch.log" || true
   log=$(ls -t "$out"/*.lcmlog | head -1)
 else
   # The whole launch output goes to launch.log, its progress lines also to the terminal.
   if ! "$bin/hexapod-launch" sim-mission --var script="$script" --var log_dir="$out" --var terrain="$terrain" \
-      --var summary="$out/sim-summary.json" 2>&1 | tee "$out/launch.log" |
+      --var footing="$footing" --var level="$level" --var summary="$out/sim-summary.json" 2>&1 | tee "$out/launch.log" |
     { grep --line-buffered '^\[progress\] t ' | sed -u 's/^\[progress\] /  /' || true; }; then
     tail -40 "$out/launch.log"; echo "main job: the launch failed (log above, all of it in $out/launch.log)"; exit 1
   fi

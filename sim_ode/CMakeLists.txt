@@ -18,7 +18,7 @@ target_link_libraries(hexapod_sim_lcm PUBLIC hexapod_sim_core hexapod_lcmtypes)
 # gait_controller/bench/five_legs_bench).
 add_library(hexapod_true_stability STATIC true_stability.cpp)
 target_link_libraries(hexapod_true_stability PUBLIC hexapod_sim_core hexapod_gait_core)
-add_library(hexapod_lockstep_walk STATIC lockstep_walk.cpp)
+add_library(hexapod_lockstep_walk STATIC lockstep_walk.cpp terrain_walk.cpp)
 target_link_libraries(hexapod_lockstep_walk PUBLIC hexapod_sim_lcm hexapod_controller_lcm
                       hexapod_true_stability)
 
@@ -31,6 +31,9 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME terrain_sim_test SOURCES test/terrain_sim_test.cpp LIBS hexapod_sim_core)
   # The controller walks the simulator over the courses of missions/terrain, in one process.
   hexapod_add_test(NAME terrain_walking_test SOURCES test/terrain_walking_test.cpp
+    LIBS hexapod_lockstep_walk)
+  # Adaptive footing against the blind one and the ground truth, on each course.
+  hexapod_add_test(NAME adaptive_footing_test SOURCES test/adaptive_footing_test.cpp
     LIBS hexapod_lockstep_walk)
   # Touch-down by load against the simulator's contacts.
   hexapod_add_test(NAME contact_estimate_test SOURCES test/contact_estimate_test.cpp
@@ -56,6 +59,10 @@ if(HEXAPOD_BUILD_BENCHMARKS)
   add_executable(five_legs_bench ${PROJECT_SOURCE_DIR}/gait_controller/bench/five_legs_bench.cpp)
   target_link_libraries(five_legs_bench PRIVATE hexapod_lockstep_walk)
   set_target_properties(five_legs_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  # By hand: the terrain courses, blind and adaptive footing side by side (a Markdown table).
+  add_executable(terrain_bench bench/terrain_bench.cpp)
+  target_link_libraries(terrain_bench PRIVATE hexapod_lockstep_walk CLI11::CLI11)
+  set_target_properties(terrain_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   add_executable(sim_benchmark bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark PRIVATE hexapod_sim_core benchmark::benchmark)
   set_target_properties(sim_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

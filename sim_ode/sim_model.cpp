@@ -123,7 +123,8 @@ struct OdeModel::Impl {
   std::vector<dContact> contact_buffer;
   std::vector<dJointFeedback> contact_feedback;  // capacity fixed: pointers handed to ODE
   std::vector<int> contact_leg;                  // leg of each feedback entry, -1 = not a foot
-  unsigned long rand_seed = 0;                   // QuickStep's constraint shuffling, per model
+  std::vector<Eigen::Vector3d> contact_point, contact_normal;  // world, of each foot entry
+  unsigned long rand_seed = 0;  // QuickStep's constraint shuffling, per model
 
   void AddGeom(dGeomID g, GeomRole role, int leg) { geoms.push_back({g, role, leg}); }
 
@@ -238,6 +239,8 @@ OdeModel::OdeModel(const RobotDescription& robot, const SimConfig& config, const
   m.contact_buffer.resize(per_geom);
   m.contact_feedback.resize(max_points);
   m.contact_leg.resize(max_points);
+  m.contact_point.resize(max_points, Eigen::Vector3d::Zero());
+  m.contact_normal.resize(max_points, Eigen::Vector3d::UnitZ());
   std::vector<dBodyID> bodies = {m.body};
   for (const auto& leg_links : m.links)
     bodies.insert(bodies.end(), leg_links.begin(), leg_links.end());
@@ -313,6 +316,7 @@ void OdeModel::CollideAndStep(double dt) {
   size_t used = 0;
   feet_ = {};
   non_foot_contact_ = false;
+  body_contact_ = false;
   dSurfaceParameters surface{};
   surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
   surface.mu = m.robot.ground_friction;
@@ -339,8 +343,11 @@ void OdeModel::CollideAndStep(double dt) {
       if (info.role == GeomRole::kFoot) {
         feet_[info.leg].in_contact = true;
         ++feet_[info.leg].points;
+        m.contact_point[used - 1] = ToEigen(c.geom.pos);
+        m.contact_normal[used - 1] = ToEigen(c.geom.normal);
       } else {
         non_foot_contact_ = true;
+        body_contact_ = body_contact_ || info.role == GeomRole::kBody;
       }
     }
   }
@@ -355,7 +362,15 @@ void OdeModel::CollideAndStep(double dt) {
     dWorldStep(m.world, dt);
   }
   for (size_t i = 0; i < used; ++i) {
-    if (m.contact_leg[i] >= 0) feet_[m.contact_leg[i]].force += ToEigen(m.contact_feedback[i].f1);
+    const int leg = m.contact_leg[i];
+    if (leg < 0) continue;
+    feet_[leg].force += ToEigen(m.contact_feedback[i].f1);
+    const Eigen::Vector3d& p = m.contact_point[i];
+    const Eigen::Vector3d& n = m.contact_normal[i];
+    dVector3 v;
+    dBodyGetPointVel(dGeomGetBody(m.foot_geoms[leg]), p.x(), p.y(), p.z(), v);
+    const Eigen::Vector3d vel = ToEigen(v);
+    feet_[leg].slip_velocity += (vel - vel.dot(n) * n) / feet_[leg].points;
   }
   dJointGroupEmpty(m.contact_group);
 }

@@ -53,6 +53,10 @@ struct FootContact {
   bool in_contact = false;
   int points = 0;                                   // contact points this step
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, world frame, ground on foot
+  /// m/s, world: the foot's sliding velocity over the ground at its contact points (the
+  /// velocity of the foot's material point there, less its part along the normal), mean
+  /// over the points, after the step; 0 without contact. A rolling foot does not slide.
+  Eigen::Vector3d slip_velocity = Eigen::Vector3d::Zero();
 };
 
 namespace internal {
@@ -115,6 +119,7 @@ class OdeModel {
   const FootContact& Foot(int leg) const { return feet_[leg]; }
   /// True when a geom other than a foot touched the ground in the last step.
   bool NonFootContact() const { return non_foot_contact_; }
+  bool BodyContact() const { return body_contact_; }  // the body plate itself
   int ContactPoints() const { return contact_points_; }
   /// Pose of link `link` (0 coxa, 1 femur, 2 tibia) of `leg` in the world.
   Pose LinkPose(int leg, int link) const;
@@ -126,6 +131,7 @@ class OdeModel {
   std::unique_ptr<Impl> impl_;
   std::array<FootContact, kNumLegs> feet_{};
   bool non_foot_contact_ = false;
+  bool body_contact_ = false;
   int contact_points_ = 0;
 };
 

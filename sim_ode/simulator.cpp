@@ -71,6 +71,7 @@ Simulator::Simulator(const RobotDescription& robot, const SimConfig& config, Sta
                      const Terrain& terrain)
     : robot_(robot), config_(config), terrain_(terrain), rng_(config.seed) {
   for (int j = 0; j < 3; ++j) servo_[j] = servo_model::Params::FromDescription(robot, j);
+  slip_m_.fill(Eigen::Vector3d::Zero());
   period_s_ = 1.0 / robot.gait.control_rate_hz;
   steps_per_period_ = PhysicsStepsPerControlPeriod(robot, config);
   gps_every_ticks_ =
@@ -151,9 +152,12 @@ void Simulator::PhysicsStep() {
     const bool down = m.Foot(leg).in_contact;
     if (down) ++contact_steps_[leg];
     if (down && !was_in_contact_[leg]) ++stats_.touchdowns[leg];
+    slip_m_[leg] = down ? Eigen::Vector3d(slip_m_[leg] + m.Foot(leg).slip_velocity * dt)
+                        : Eigen::Vector3d::Zero();
     was_in_contact_[leg] = down;
   }
   if (m.NonFootContact()) ++stats_.non_foot_contact_steps;
+  if (m.BodyContact()) ++stats_.body_contact_steps;
 }
 
 void Simulator::StepPeriod() {
@@ -208,6 +212,7 @@ void Simulator::Observe(const Eigen::Vector3d& mean_accel_world) {
     t.foot_contact[leg] = m.Foot(leg).in_contact;
     t.foot_force[leg] = m.Foot(leg).force;
     t.foot_position[leg] = m.FootCentre(leg);
+    t.foot_slip_m[leg] = slip_m_[leg].norm();
   }
 
   // Servos: encoder ticks, as the real servo reports them.

@@ -74,6 +74,9 @@ struct Truth {
   std::array<bool, kNumLegs> foot_contact{};                   // during the last physics step
   std::array<Eigen::Vector3d, kNumLegs> foot_force{};          // N, world, ground on foot
   std::array<Eigen::Vector3d, kNumLegs> foot_position{};       // m, foot centre, world
+  /// m, how far each foot's surface has slid over the ground since its contact began, start
+  /// to here (0 in the air): the slip, without the rolling of the ball foot.
+  std::array<double, kNumLegs> foot_slip_m{};
 };
 
 /// Everything the simulator reports for one tick.
@@ -110,6 +113,7 @@ struct Statistics {
   std::array<double, kNumLegs> contact_fraction{};  // of physics steps with the foot down
   std::array<int64_t, kNumLegs> touchdowns{};       // air -> ground transitions
   int64_t non_foot_contact_steps = 0;               // physics steps in which body or a link touched
+  int64_t body_contact_steps = 0;                   // ... in which the body plate touched
   int64_t physics_steps = 0;
 };
 
@@ -179,6 +183,7 @@ class Simulator {
   Eigen::Vector3d start_position_ = Eigen::Vector3d::Zero();
   double last_yaw_ = 0;
   std::array<bool, kNumLegs> was_in_contact_{};
+  std::array<Eigen::Vector3d, kNumLegs> slip_m_;  // this contact's slide so far, world, m
   std::array<int64_t, kNumLegs> contact_steps_{};
   Observation observation_;
   CommandCounters counters_;

@@ -51,6 +51,7 @@ std::string SummaryJson(const Simulator& sim, const RunInfo& run) {
   j["foot_contact_fraction"] = s.contact_fraction;
   j["foot_touchdowns"] = s.touchdowns;
   j["non_foot_contact_steps"] = s.non_foot_contact_steps;
+  j["body_contact_steps"] = s.body_contact_steps;
   j["commands"] = {{"received", run.commands_received},
                    {"applied", c.applied},
                    {"clamped_commands", c.clamped_commands},

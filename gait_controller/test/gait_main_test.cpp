@@ -143,9 +143,10 @@ void Drive(Bus& b, const std::string& sender, int64_t* seq, int n, double vx, do
 TEST(GaitMainTest, HelpDocumentsEveryFlagAndBadInputFails) {
   const test::RunResult help = test::Run({kBin, "--help"});
   EXPECT_EQ(help.status, 0);
-  for (const char* flag : {"--lcm-url", "--config", "--rate", "--lockstep", "--auto-stand",
-                           "--deadman", "--startup-window", "--ik-mode", "--touchdown-timeout",
-                           "--touchdown-tolerance", "--no-recentre"})
+  for (const char* flag :
+       {"--lcm-url", "--config", "--rate", "--lockstep", "--auto-stand", "--deadman",
+        "--startup-window", "--ik-mode", "--touchdown-timeout", "--touchdown-tolerance",
+        "--no-recentre", "--footing", "--search-depth", "--search-speed", "--level"})
     EXPECT_NE(help.all().find(flag), std::string::npos) << flag;
   const test::RunResult bogus = test::Run({kBin, "--bogus"});
   EXPECT_NE(bogus.status, 0);
@@ -154,6 +155,9 @@ TEST(GaitMainTest, HelpDocumentsEveryFlagAndBadInputFails) {
   EXPECT_EQ(config.status, 2);
   EXPECT_NE(config.all().find("/nonexistent.toml"), std::string::npos) << config.all();
   EXPECT_NE(test::Run({kBin, "--rate", "-5"}).status, 0);
+  EXPECT_NE(test::Run({kBin, "--footing", "sideways"}).status, 0);
+  EXPECT_NE(test::Run({kBin, "--search-depth", "nan"}).status, 0);
+  EXPECT_NE(test::Run({kBin, "--search-speed", "0"}).status, 0);
 }
 
 TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
@@ -169,7 +173,8 @@ TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
   } sink{&configs};
   b.lcm->subscribe(channels::kGaitConfig, &Sink::On, &sink);
   const auto p = Gait({"--ik-mode", "open", "--no-recentre", "--touchdown-timeout", "0.1",
-                       "--deadman", "0.3", "--auto-stand"});
+                       "--deadman", "0.3", "--auto-stand", "--footing", "adaptive",
+                       "--search-depth", "0.03", "--search-speed", "0.1"});
   ASSERT_TRUE(b.PumpUntil([&] { return configs.size() >= 2; }, 5000));
   const gait_config_t& c = configs.front();
   EXPECT_EQ(c.tick, 0);
@@ -179,6 +184,9 @@ TEST(GaitMainTest, PublishesItsSettingsOnceASecond) {
   EXPECT_EQ(c.touchdown_timeout_ticks, 5);
   EXPECT_EQ(c.deadman_ticks, 15);
   EXPECT_TRUE(c.auto_stand);
+  EXPECT_EQ(c.footing, gait_config_t::FOOTING_ADAPTIVE);
+  EXPECT_DOUBLE_EQ(c.search_depth_m, 0.03);
+  EXPECT_DOUBLE_EQ(c.search_speed_m_s, 0.1);
   EXPECT_FALSE(c.lockstep);
   EXPECT_DOUBLE_EQ(c.control_rate_hz, 50.0);
   EXPECT_EQ(c.description_path, DefaultConfigPath());

@@ -185,5 +185,28 @@ TEST(ProfileTest, SimProfilesPassTheTerrainToTheSimulator) {
   }
 }
 
+TEST(ProfileTest, SimProfilesPassTheFootingAndLevellingToTheController) {
+  // --var footing=adaptive and --var level=level reach hexapod-gait; the paper's by default.
+  const std::map<std::string, std::string> builtins = {{"data_dir", "/usr/share/hexapod"}};
+  for (const char* name : {"sim", "sim-mission"}) {
+    const std::string path = std::string(HEXAPOD_PROFILES_DIR) + "/" + name + ".toml";
+    auto flag = [&](const Profile& p, const std::string& which) {
+      for (const ProcessSpec& s : p.processes) {
+        if (s.name != "gait") continue;
+        const auto at = std::find(s.command.begin(), s.command.end(), which);
+        if (at != s.command.end() && at + 1 != s.command.end()) return *(at + 1);
+      }
+      return std::string("(missing)");
+    };
+    const Profile defaults = LoadProfile(path, {}, builtins);
+    EXPECT_EQ(flag(defaults, "--footing"), "blind") << name;
+    EXPECT_EQ(flag(defaults, "--level"), "off") << name;
+    const Profile adaptive =
+        LoadProfile(path, {{"footing", "adaptive"}, {"level", "level"}}, builtins);
+    EXPECT_EQ(flag(adaptive, "--footing"), "adaptive") << name;
+    EXPECT_EQ(flag(adaptive, "--level"), "level") << name;
+  }
+}
+
 }  // namespace
 }  // namespace hexapod::launch

@@ -71,7 +71,7 @@ TEST_P(GoldenLogTest, OneFlippedByteInACommandIsADivergence) {
 INSTANTIATE_TEST_SUITE_P(TestsData, GoldenLogTest,
                          ::testing::Values("walk_straight", "turn", "body_manipulation",
                                            "direction_change", "deadman", "wall_clock",
-                                           "paper_flags", "levelling"),
+                                           "paper_flags", "levelling", "adaptive"),
                          [](const auto& info) { return info.param; });
 
 TEST(GoldenLogNegativeTest, TheSettingsComeFromTheLog) {
@@ -101,6 +101,20 @@ TEST(GoldenLogNegativeTest, LevellingNeedsTheLoggedImu) {
   ASSERT_GT(log.input.imus.size(), 100u);
   log.input.imus.clear();
   const ReplayResult r = ReplayLog(log, robot, s.config, {});
+  EXPECT_FALSE(r.ok());
+  EXPECT_GT(r.diverged, 0);
+}
+
+TEST(GoldenLogNegativeTest, AdaptiveFootingIsInTheLogAndMatters) {
+  // adaptive was recorded with hexapod-gait --footing adaptive up a 2 cm step: the log says
+  // so, feet stopped early on the step, and the paper's blind footing does not replay it.
+  LoadedLog log = LoadLog(kData + "adaptive.lcmlog");
+  RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  const RecordedSettings s = RecordedConfig(log.input, &robot, 0);
+  ASSERT_EQ(s.config.core.footing, gait::Footing::kAdaptive);
+  gait::ControllerConfig blind = s.config;
+  blind.core.footing = gait::Footing::kBlind;
+  const ReplayResult r = ReplayLog(log, robot, blind, {});
   EXPECT_FALSE(r.ok());
   EXPECT_GT(r.diverged, 0);
 }

@@ -178,7 +178,7 @@ TEST(MessageFieldsTest, ElementNamesFitTheirArrays) {
     labelled += checker.labelled;
     return false;
   });
-  EXPECT_EQ(labelled, 36);
+  EXPECT_EQ(labelled, 37);
   EXPECT_EQ(ElementName(Elements::kJoints, 0), "leg1_hip");
   EXPECT_EQ(ElementName(Elements::kJoints, 17), "leg6_ankle");
   EXPECT_EQ(ElementName(Elements::kLegXyz, 5), "leg2_z");

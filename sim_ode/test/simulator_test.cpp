@@ -93,6 +93,22 @@ TEST(SimulatorTest, StartsFromRestWithTheBodyOnTheGround) {
   EXPECT_GT(sim.statistics().non_foot_contact_steps, 0);  // resting on the body, not the feet
 }
 
+TEST(SimulatorTest, CountsTheBodyPlateTouchingApartFromTheLinks) {
+  // A pillar under the body, higher than the standing body: the robot starts on it (raised
+  // until nothing is inside the terrain) and the plate rests there, its feet in the air.
+  Terrain pillar;
+  pillar.boxes.push_back({Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d(0.08, 0.08, 0.2), 0});
+  Simulator sim(Robot(), Config(), StartPose::kHome, pillar);
+  for (int64_t k = 0; k < Ticks(sim, 0.5); ++k) sim.StepPeriod();
+  EXPECT_GT(sim.statistics().body_contact_steps, 0);
+  EXPECT_GE(sim.statistics().non_foot_contact_steps, sim.statistics().body_contact_steps);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_FALSE(sim.observation().truth.foot_contact[leg]);
+  // Standing on the floor, neither.
+  Simulator standing(Robot(), Config());
+  for (int64_t k = 0; k < Ticks(standing, 0.5); ++k) standing.StepPeriod();
+  EXPECT_EQ(standing.statistics().body_contact_steps, 0);
+}
+
 TEST(SimulatorTest, RejectsNonFiniteAndOutOfRangeCommandsAsTheServoDriverDoes) {
   Simulator sim(Robot(), Config());
   const PerJoint before = sim.goals();
