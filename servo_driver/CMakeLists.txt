@@ -30,7 +30,7 @@ find_package(Threads REQUIRED)
 
 # The emulator: its core (fake XL430 servos behind a byte stream, pure) and its pty shell.
 add_library(hexapod_servo_emu_core STATIC emulator/emulated_servos.cpp emulator/in_memory_bus.cpp
-  emulator/static_load.cpp)
+  emulator/static_load.cpp emulator/dynamic_load.cpp)
 target_link_libraries(hexapod_servo_emu_core PUBLIC hexapod_servo_core hexapod_servo_model
                       PRIVATE nlohmann_json::nlohmann_json)
 add_library(hexapod_servo_pty STATIC emulator/pty_emulator.cpp)
@@ -51,6 +51,8 @@ if(HEXAPOD_BUILD_TESTS)
                    LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_driver_test SOURCES test/driver_test.cpp LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_static_load_test SOURCES emulator/test/static_load_test.cpp
+    LIBS hexapod_servo_emu_core)
+  hexapod_add_test(NAME servo_dynamic_load_test SOURCES emulator/test/dynamic_load_test.cpp
     LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_emulated_servos_test SOURCES emulator/test/emulated_servos_test.cpp
                    LIBS hexapod_servo_emu_core)

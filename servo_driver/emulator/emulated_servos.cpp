@@ -202,7 +202,8 @@ uint8_t EmulatedServo::Write(uint16_t address, std::span<const uint8_t> data) {
 }
 
 EmulatedServos::EmulatedServos(const std::vector<uint8_t>& ids, const ServoModel& model,
-                               int64_t now_us, const std::vector<int>& initial_ticks) {
+                               int64_t now_us, const std::vector<int>& initial_ticks)
+    : now_us_(now_us) {
   if (!initial_ticks.empty() && initial_ticks.size() != ids.size()) {
     Demand("initial_ticks must be empty or one per id");
   }
@@ -232,7 +233,7 @@ Faults* EmulatedServos::FaultsOf(uint8_t id) {
   return i < 0 ? nullptr : &faults_[i];
 }
 
-void EmulatedServos::ApplyLoad() {
+void EmulatedServos::ApplyLoad(int64_t now_us) {
   if (!load_) return;
   std::array<double, kNumJoints> ticks{};
   std::array<EmulatedServo*, kNumJoints> servo{};
@@ -241,13 +242,23 @@ void EmulatedServos::ApplyLoad() {
     if (!servo[j]) return;  // not the robot's 18: no load
     ticks[j] = servo[j]->position_ticks();
   }
-  const std::array<double, kNumJoints> tau = load_->ServoTorques(ticks);
+  const std::array<double, kNumJoints> tau = load_->HornTorques(ticks, now_us);
   for (int j = 0; j < kNumJoints; ++j) servo[j]->SetLoad(tau[j]);
 }
 
 void EmulatedServos::Advance(int64_t now_us) {
-  ApplyLoad();
+  // A stiff load wants its torques recomputed between short runs of the servos.
+  const int64_t step = load_ ? load_->max_step_us() : 0;
+  int64_t t = now_us_;
+  if (step > 0) {
+    for (; t + step < now_us; t += step) {
+      ApplyLoad(t);
+      for (auto& s : servos_) s.Advance(t + step);
+    }
+  }
+  ApplyLoad(t);
   for (auto& s : servos_) s.Advance(now_us);
+  now_us_ = std::max(now_us_, now_us);
 }
 
 bool EmulatedServos::Hears(size_t index, int64_t now_us) const {

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "servo_driver/control_table.h"
-#include "servo_driver/emulator/static_load.h"
+#include "servo_driver/emulator/load_model.h"
 #include "servo_driver/protocol.h"
 #include "servo_model/servo_model.h"
 
@@ -108,8 +108,9 @@ class EmulatedServos {
   /// Advances every servo to `now_us` (call now and then when no bytes arrive).
   void Advance(int64_t now_us);
   /// From now on every Advance first loads each servo with `load`'s torque at the present
-  /// positions (null: no load, the default).
-  void SetLoadModel(std::shared_ptr<const StaticLoad> load) { load_ = std::move(load); }
+  /// positions (null: no load, the default), in steps of at most load->max_step_us() when
+  /// it asks for them.
+  void SetLoadModel(std::shared_ptr<LoadModel> load) { load_ = std::move(load); }
   /// Forgets half-received bytes (a new pty: the line was cut).
   void ResetLine() { parser_.Reset(); }
 
@@ -135,11 +136,12 @@ class EmulatedServos {
   int IndexOf(uint8_t id) const;
   bool Hears(size_t index, int64_t now_us) const;
 
-  void ApplyLoad();
+  void ApplyLoad(int64_t now_us);
 
   std::vector<EmulatedServo> servos_;
   std::vector<Faults> faults_;
-  std::shared_ptr<const StaticLoad> load_;
+  std::shared_ptr<LoadModel> load_;
+  int64_t now_us_;  // where the last Advance left the servos
   dxl::StreamParser parser_;
   dxl::Bytes garbage_;
   int64_t packets_ = 0;

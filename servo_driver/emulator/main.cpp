@@ -14,7 +14,9 @@
 
 #include "bus/flags.h"
 #include "robot_model/description.h"
+#include "servo_driver/emulator/dynamic_load.h"
 #include "servo_driver/emulator/pty_emulator.h"
+#include "servo_driver/emulator/static_load.h"
 
 namespace hexapod::servo::emu {
 namespace {
@@ -65,12 +67,14 @@ int Main(int argc, char** argv) {
                  "robot description TOML: its [servo] section sets the servo model (default: "
                  "$HEXAPOD_CONFIG or config/tigerbug.toml)");
   app.add_option("--calibration", calibration,
-                 "servo calibration TOML: which servo drives which joint, for --load static "
-                 "(default: $HEXAPOD_SERVO_CALIBRATION or the shipped calibration.toml)");
+                 "servo calibration TOML: which servo drives which joint, for --load and "
+                 "--start-pose (default: $HEXAPOD_SERVO_CALIBRATION or the shipped "
+                 "calibration.toml)");
   app.add_option("--load", load,
                  "the torque on the servos: 'static' = the robot's weight on the feet that are "
-                 "down at the present positions (static_load.h), 'none' = unloaded")
-      ->check(CLI::IsMember({"static", "none"}))
+                 "down at the present positions (static_load.h), 'dynamic' = the same with "
+                 "the standing feet held where they landed (dynamic_load.h), 'none' = unloaded")
+      ->check(CLI::IsMember({"static", "dynamic", "none"}))
       ->capture_default_str();
   std::string gains = "factory";
   app.add_option("--gains", gains,
@@ -78,14 +82,24 @@ int Main(int argc, char** argv) {
                  "'description' (the --config's [servo] gains, as if set up with them)")
       ->check(CLI::IsMember({"factory", "description"}))
       ->capture_default_str();
-  app.add_option("--start-ticks", start_ticks, "present position of every servo at power-up")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0, 4095));
-  app.add_option("--spread", spread,
-                 "ticks: servo id n starts at start-ticks + spread * ((n mod 5) - 2), a "
-                 "deterministic scatter like a robot lying on the floor")
-      ->capture_default_str()
-      ->check(hexapod::bus::FiniteRange(0, 1000));
+  CLI::Option* ticks_option =
+      app.add_option("--start-ticks", start_ticks, "present position of every servo at power-up")
+          ->capture_default_str()
+          ->check(hexapod::bus::FiniteRange(0, 4095));
+  CLI::Option* spread_option =
+      app.add_option("--spread", spread,
+                     "ticks: servo id n starts at start-ticks + spread * ((n mod 5) - 2), a "
+                     "deterministic scatter like a robot lying on the floor")
+          ->capture_default_str()
+          ->check(hexapod::bus::FiniteRange(0, 1000));
+  std::string start_pose;
+  app.add_option("--start-pose", start_pose,
+                 "the servos of the --calibration power up at the --config's pose: 'home' "
+                 "(standing, the simulator's start) or 'rest' (sitting); the other ids at "
+                 "--start-ticks")
+      ->check(CLI::IsMember({"home", "rest"}))
+      ->excludes(ticks_option)
+      ->excludes(spread_option);
   app.add_option("--silent", silent, "servo ids cut off the bus from the start")
       ->check(hexapod::bus::FiniteRange(0, 252));
   app.add_option("--bad-crc", bad_crc, "servo ids whose every reply has a wrong CRC")
@@ -102,16 +116,24 @@ int Main(int argc, char** argv) {
   model.initial_ticks = start_ticks;
   model.servo_gains_at_power_up = gains == "description";
   const std::vector<uint8_t> ids = ParseIds(ids_text);
+  const bool calibrated = load != "none" || !start_pose.empty();
+  const Calibration cal =
+      calibrated
+          ? LoadCalibration(calibration.empty() ? DefaultCalibrationPath() : calibration, robot)
+          : Calibration{};
   std::vector<int> initial;
   for (uint8_t id : ids) {
-    initial.push_back(std::clamp(start_ticks + spread * ((id % 5) - 2), 0, 4095));
+    const int joint = start_pose.empty() ? -1 : cal.JointOfId(id);
+    if (joint >= 0) {
+      const auto& pose = start_pose == "home" ? robot.home_rad : robot.rest_rad;
+      initial.push_back(cal.joints[joint].RadToTicks(pose[joint % kJointsPerLeg]));
+    } else {
+      initial.push_back(std::clamp(start_ticks + spread * ((id % 5) - 2), 0, 4095));
+    }
   }
   EmulatedServos bus(ids, model, MonotonicUs(), initial);
-  if (load == "static") {
-    const Calibration cal =
-        LoadCalibration(calibration.empty() ? DefaultCalibrationPath() : calibration, robot);
-    bus.SetLoadModel(std::make_shared<const StaticLoad>(robot, cal));
-  }
+  if (load == "static") bus.SetLoadModel(std::make_shared<StaticLoad>(robot, cal));
+  if (load == "dynamic") bus.SetLoadModel(std::make_shared<DynamicLoad>(robot, cal));
   for (int id : silent) {
     if (Faults* f = bus.FaultsOf(static_cast<uint8_t>(id))) f->silent = true;
   }

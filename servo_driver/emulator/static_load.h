@@ -16,10 +16,11 @@
 #include "robot_model/description.h"
 #include "robot_model/kinematics.h"
 #include "servo_driver/calibration.h"
+#include "servo_driver/emulator/load_model.h"
 
 namespace hexapod::servo::emu {
 
-class StaticLoad {
+class StaticLoad : public LoadModel {
  public:
   static constexpr double kSupportBand = 0.004;  // m: a foot this far above the lowest is up
 
@@ -33,7 +34,13 @@ class StaticLoad {
   /// Calibration::joints); the result is the torque on each horn in the servo's own sense.
   std::array<double, kNumJoints> ServoTorques(const std::array<double, kNumJoints>& ticks) const;
 
-  const Calibration& calibration() const { return calibration_; }
+  /// LoadModel: ServoTorques of the present positions (whole ticks, as the encoder reads).
+  std::array<double, kNumJoints> HornTorques(const std::array<double, kNumJoints>& ticks,
+                                             int64_t) override {
+    return ServoTorques(ticks);
+  }
+
+  const Calibration& calibration() const override { return calibration_; }
 
  private:
   std::vector<LegKinematics> legs_;
