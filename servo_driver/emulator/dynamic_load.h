@@ -20,7 +20,10 @@
 // pull); one that would need more than the friction cone slides (the pin moves along); a
 // lifted foot that comes down to the ground is pinned there. Each joint feels J^T f of its
 // foot's force and, as in the static model, every knee and ankle the weight of the femur and
-// the tibia beyond it, the body taken level. Link inertia is left out.
+// the tibia beyond it, the body taken level. Link inertia is left out, and so is the body's
+// mass: given its 2 kg, the body rings on the springs with the servos' dither (a tick's D kick
+// every few samples) and the twin's divergence doubles; the simulator's 10 ms implicit steps
+// damp the same body.
 //
 // With fewer than three feet pinned the pose is not fixed by them: the body is then levelled
 // and set down on its lowest foot, and the feet within kSettleBand of it are pinned (the
