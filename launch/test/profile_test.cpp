@@ -156,7 +156,7 @@ command = ["hexapod-teleop", "--rate", "50"]
 
 TEST(ProfileTest, EveryShippedProfileIsListedWithItsDescription) {
   const auto profiles = ProfileDescriptions(HEXAPOD_PROFILES_DIR);
-  for (const char* name : {"robot", "sim", "sim-mission", "station", "twin"}) {
+  for (const char* name : {"robot", "sim", "sim-mission", "station", "twin", "twin-emu"}) {
     ASSERT_EQ(profiles.count(name), 1u) << name;
     EXPECT_FALSE(profiles.at(name).empty()) << name;
   }

@@ -184,6 +184,30 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
   EXPECT_NE(log.find("port lost"), std::string::npos) << log;
 }
 
+TEST_F(ProcessTest, EmulatorServosStartAtTheDescriptionsPose) {
+  const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  const Calibration cal = LoadCalibration(DefaultCalibrationPath(), robot);
+  for (const std::string pose : {"home", "rest"}) {
+    std::string out;
+    ASSERT_EQ(RunCommand({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--state-file",
+                          Path("state.json"), "--start-pose", pose, "--load", "dynamic",
+                          "--duration", "0.3"},
+                         &out),
+              0)
+        << out;
+    const auto state = nlohmann::json::parse(ReadFile(Path("state.json")));
+    const auto& rad = pose == "home" ? robot.home_rad : robot.rest_rad;
+    ASSERT_EQ(state["servos"].size(), 18u);
+    for (const auto& s : state["servos"]) {
+      const int joint = cal.JointOfId(s["id"].get<int>());
+      ASSERT_GE(joint, 0);
+      EXPECT_EQ(s["present_position"].get<int>(),
+                cal.joints[joint].RadToTicks(rad[joint % kJointsPerLeg]))
+          << pose << " " << joint;
+    }
+  }
+}
+
 TEST_F(ProcessTest, BadFlagsAndBadFilesExitNonZeroWithAClearMessage) {
   std::string out;
   EXPECT_NE(RunCommand({kBin + "/hexapod-servo"}, &out), 0);
@@ -204,6 +228,18 @@ TEST_F(ProcessTest, BadFlagsAndBadFilesExitNonZeroWithAClearMessage) {
             2);
   EXPECT_NE(out.find("leg2.hip.id"), std::string::npos) << out;
   EXPECT_NE(RunCommand({kBin + "/hexapod-servo-emu", "--ids", "1-300"}, &out), 0);
+  // The emulator's load and start pose: a value it does not know, or a start pose given with
+  // the start ticks it replaces, is refused, naming the flag.
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--load", "wobbly"},
+                                             {"--start-pose", "sitting"},
+                                             {"--start-pose", "home", "--start-ticks", "100"},
+                                             {"--start-pose", "rest", "--spread", "10"}}) {
+    std::vector<std::string> argv = {kBin + "/hexapod-servo-emu", "--duration", "0.1"};
+    argv.insert(argv.end(), bad.begin(), bad.end());
+    EXPECT_NE(RunCommand(argv, &out), 0) << bad[0] << " " << bad[1];
+    EXPECT_NE(out.find(bad[0]), std::string::npos) << out;
+  }
   EXPECT_EQ(RunCommand({kBin + "/hexapod-servo", "--help"}, &out), 0);
   EXPECT_NE(out.find("--fault-action"), std::string::npos);
 }

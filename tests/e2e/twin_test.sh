@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# End to end, the twin: the servo emulator stands in for the robot, `hexapod-launch twin`
-# runs the simulator and the servo driver behind one controller while the robot stands up
-# and walks. Checks that the comparer publishes the live divergence figure
+# End to end, the twin: `hexapod-launch twin-emu` runs the servo emulator in place of the
+# robot (its servos at the home pose, where the simulator starts, under the dynamic load) and,
+# as the twin profile, the simulator and the servo driver behind one controller while the
+# robot stands up and walks. Checks that the comparer publishes the live divergence figure
 # (HEXAPOD_TWIN_DIVERGENCE, recorded in the log) and that its measured figures agree with an
 # independent interpolation of the logged joint states (here in awk, from the CSV export):
 # each hardware sample against the simulator interpolated linearly at its instant,
@@ -9,15 +10,12 @@
 source "$(dirname "$0")/lib.sh"
 printf "0 stand\n2.5 walk vx=0.04\n8.5 neutral\n9.5 end\n" >"$work/walk.txt"
 
-"$bin/hexapod-servo-emu" --link "$work/tty" >"$work/emu.log" 2>&1 &
-emu=$!
-for _ in $(seq 50); do [ -e "$work/tty" ] && break; sleep 0.1; done
-"$bin/hexapod-launch" twin --var port="$work/tty" --var log_dir="$work" >"$work/launch.log" 2>&1 &
+"$bin/hexapod-launch" twin-emu --var port="$work/tty" --var log_dir="$work" >"$work/launch.log" 2>&1 &
 launch=$!
 sleep 2
 "$bin/hexapod-teleop" --script "$work/walk.txt" --quiet >"$work/teleop.log" 2>&1
 kill -INT "$launch"; wait "$launch" || true
-kill "$emu"; wait "$emu" || true
+grep -q "^\[emu\] slave " "$work/launch.log" || fail "the profile's emulator did not start"
 log=$(ls "$work"/twin-*.lcmlog)
 grep "twin measured" "$work/launch.log" | tail -1
 
@@ -78,4 +76,8 @@ awk -v a="$tool" -v b="$mine" 'BEGIN {
   if (x[1] < 300 || x[1] != y[1]) exit 1
   for (i = 2; i <= 3; i++) { d = x[i] - y[i]; if (d < 0) d = -d; if (d > 1e-5 * y[i] + 1e-9) exit 1 }
 }' || fail "the comparer's figures differ from the independent interpolation"
+# Both sides start at home and the emulator holds the standing feet: the whole run stays
+# close (about 0.004 rad rms; starting from 2048 ticks under the static load gave 0.014).
+awk -v a="$tool" 'BEGIN { split(a, x, " "); exit !(x[2] < 0.01) }' ||
+  fail "the twin diverges: rms $(echo "$tool" | cut -d' ' -f2) rad over the whole run (want < 0.01)"
 echo "PASS: live divergence published; the comparer agrees with the independent interpolation ($mine)"
