@@ -34,10 +34,10 @@
 //   reaches it. Steady state under a load: u = -tau_ext / stall, i.e. the compliance
 //   e = 885 |tau_ext| / (stall KPP) pulses (KPI = 0).
 //   Present Load = 1000 tau_m / stall, Present PWM = pwm, Present Velocity = output speed.
-// Users: the emulator runs Step with its load model (static_load.h) as the whole servo; the
-// simulator runs Step from its hinge angle each physics step and drives the hinge with the
-// mean duty through NoLoadSpeed/Softness, ODE solving the load (its hinge has no backlash:
-// the play acts only in Step's own plant).
+// Users: the emulator runs Step with its load model (static_load.h, dynamic_load.h) as the
+// whole servo; the simulator runs Step from its hinge angle each physics step and drives the
+// hinge with the mean duty through NoLoadSpeed/Softness, ODE solving the load (its hinge has
+// no backlash: the play acts only in Step's own plant).
 
 #include <cstdint>
 
