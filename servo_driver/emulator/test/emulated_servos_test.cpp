@@ -206,5 +206,52 @@ TEST_F(EmulatedServosTest, InjectedFaults) {
   EXPECT_EQ(Send(dxl::Ping(5)).size(), 1u);
 }
 
+// A load model that asks for short steps gets them: the emulator recomputes its torques
+// between runs of at most max_step_us, at the positions each run left.
+class RecordingLoad : public LoadModel {
+ public:
+  explicit RecordingLoad(int64_t step_us) : step_us_(step_us) {
+    for (int j = 0; j < kNumJoints; ++j) cal_.joints[j].id = static_cast<uint8_t>(j + 1);
+  }
+  std::array<double, kNumJoints> HornTorques(const std::array<double, kNumJoints>& ticks,
+                                             int64_t now_us) override {
+    calls.push_back(now_us);
+    first_servo.push_back(ticks[0]);
+    std::array<double, kNumJoints> tau{};
+    tau.fill(0.1);
+    return tau;
+  }
+  int64_t max_step_us() const override { return step_us_; }
+  const Calibration& calibration() const override { return cal_; }
+  std::vector<int64_t> calls;
+  std::vector<double> first_servo;
+
+ private:
+  int64_t step_us_;
+  Calibration cal_;
+};
+
+TEST(EmulatedServosLoad, AStiffLoadIsRecomputedEveryStep) {
+  EmulatedServos bus(Ids18(), ServoModel{}, 0);
+  auto load = std::make_shared<RecordingLoad>(250);
+  bus.SetLoadModel(load);
+  bus.Servo(1)->Set(xl::kGoalPosition, 2148);
+  bus.Servo(1)->Set(xl::kTorqueEnable, 1);
+  bus.Advance(1000);
+  EXPECT_EQ(load->calls, (std::vector<int64_t>{0, 250, 500, 750}));
+  // Each call sees where the last run left the servo (it moves towards its goal).
+  for (size_t i = 1; i < load->first_servo.size(); ++i)
+    EXPECT_GT(load->first_servo[i], load->first_servo[i - 1]) << i;
+  bus.Advance(1100);  // shorter than a step: one call
+  EXPECT_EQ(load->calls.back(), 1000);
+  EXPECT_EQ(load->calls.size(), 5u);
+  // A model without a step length is asked once per Advance.
+  EmulatedServos other(Ids18(), ServoModel{}, 0);
+  auto once = std::make_shared<RecordingLoad>(0);
+  other.SetLoadModel(once);
+  other.Advance(1000);
+  EXPECT_EQ(once->calls, (std::vector<int64_t>{0}));
+}
+
 }  // namespace
 }  // namespace hexapod::servo::emu
