@@ -153,7 +153,10 @@ void Rough(const RobotDescription& robot, int seeds, bool verbose) {
                      static_cast<long long>(w.link_contact_steps)));
       }
       std::string which;
-      for (int s : failed) which += " " + std::to_string(s);
+      for (int s : failed) {
+        which += ' ';
+        which += std::to_string(s);
+      }
       Row("rough +-1.5 cm, 5 cm cells", level, f,
           Format("%d of %d seeds walked 1 m without a fall (short or fell:%s); worst tilt %.3f "
                  "rad, worst slip %.4f m; seed 1 %s",
