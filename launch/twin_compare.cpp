@@ -85,6 +85,7 @@ void TwinComparer::Keep(const joint_state_t& state, std::vector<Sample>* samples
   auto at = samples->end();
   while (at != samples->begin() && (at - 1)->t_us > s.t_us) --at;
   samples->insert(at, s);
+  if (samples == &sim_samples_) sim_ticks_.insert(s.cmd_tick);
   if (samples == &hw_samples_) newest_hw_us_ = std::max(newest_hw_us_, s.t_us);
 }
 
@@ -119,12 +120,24 @@ TwinMeasure TwinComparer::Measure(int64_t from_us, bool with_lag) const {
       std::lower_bound(hw_samples_.begin(), hw_samples_.end(), from_us,
                        [](const Sample& a, int64_t t) { return a.t_us < t; }),
       hw_samples_.end());
-  // Neighbours further apart than two command periods: states are missing between them.
-  const int64_t max_gap_us = std::llround(2 * config_.command_period_s * 1e6);
+  // Neighbours more than one command period apart (and a half, for the jitter): a state is
+  // missing between them, and a swinging joint turns too far in two periods (0.2 rad at
+  // 5 rad/s) for a straight line across the gap to stand in for it.
+  const int64_t max_gap_us = std::llround(1.5 * config_.command_period_s * 1e6);
+
+  // Both executed the same commands around the sample: the simulator has its command and
+  // the one before.
+  auto in_step = [&](const Sample& h) {
+    return sim_ticks_.count(h.cmd_tick) > 0 && sim_ticks_.count(h.cmd_tick - 1) > 0;
+  };
 
   // Zero lag: per joint and per phase.
   std::array<Spread, kNumJoints> all, stance, swing;
   for (const Sample& h : hw) {
+    if (!in_step(h)) {
+      ++m.out_of_step;
+      continue;
+    }
     const auto phase = lifted_.find(h.cmd_tick);
     bool counted = false;
     for (int j = 0; j < kNumJoints; ++j) {
@@ -174,6 +187,7 @@ TwinMeasure TwinComparer::Measure(int64_t from_us, bool with_lag) const {
   std::array<std::vector<const Sample*>, kNumJoints> usable;
   for (size_t k = 0; k < hw.size(); k += stride) {
     const Sample& h = hw[k];
+    if (!in_step(h)) continue;
     for (int j = 0; j < kNumJoints; ++j) {
       double s = 0;
       if (h.valid[j] && Interpolate(sim, h.t_us - reach_us, j, max_gap_us, &s) &&
@@ -223,6 +237,7 @@ TwinMeasure TwinComparer::Measure(int64_t from_us, bool with_lag) const {
   std::array<double, kNumJoints> sum{};
   std::array<std::vector<double>, kNumJoints> diffs;
   for (const Sample& h : hw) {
+    if (!in_step(h)) continue;
     for (int j = 0; j < kNumJoints; ++j) {
       double s = 0;
       if (!h.valid[j] || !Interpolate(sim, h.t_us - lag_i, j, max_gap_us, &s)) continue;

@@ -6,7 +6,8 @@
 //    by that tick. Quick, but it compares states sampled at different instants.
 //  - measured: each state is placed on one time axis, command period x cmd_tick +
 //    sample_offset_us (the time since its command was applied), and the simulator's
-//    trajectory is interpolated linearly at the hardware's sample instants. From those
+//    trajectory is interpolated linearly at the hardware's sample instants (not across a
+//    simulator gap of more than 1.5 periods: a state is missing there). From those
 //    differences: rms and max per joint and per phase (stance, swing: from the gait status'
 //    `lifted` flags), the lag of the hardware behind the simulator by cross-correlation, and
 //    the steady offset per joint.
@@ -15,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "hexapod/joint_state_t.hpp"
@@ -28,7 +30,10 @@ using JointFigures = std::array<double, kNumJoints>;
 /// radians; times in seconds.
 struct TwinMeasure {
   int64_t samples = 0;  // hardware samples with a simulated trajectory around them
-  double rms_rad = 0;   // over all joints and samples, at zero lag
+  // Hardware samples left out because the simulator has no state of their command or of the
+  // one before: it skipped that command (late on the bus) and executed others meanwhile.
+  int64_t out_of_step = 0;
+  double rms_rad = 0;  // over all joints and samples, at zero lag
   double max_abs_rad = 0;
   int worst_joint = -1;  // the joint of max_abs_rad, -1 with no samples
   JointFigures rms_per_joint_rad{};
@@ -106,6 +111,7 @@ class TwinComparer {
   // The measured comparison's history, in time order.
   std::vector<Sample> sim_samples_, hw_samples_;
   std::map<int64_t, std::array<bool, kNumLegs>> lifted_;
+  std::set<int64_t> sim_ticks_;  // the command ticks the simulator's states report
   int64_t dropped_ = 0;
   int64_t newest_hw_us_ = -1;
 };

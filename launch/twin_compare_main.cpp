@@ -29,7 +29,8 @@ void Print(const TwinStats& s, int64_t rejected) {
   const auto& m = s.measured;
   std::cout << "twin measured: " << m.samples << " samples, rms " << m.rms_rad << " rad, max "
             << m.max_abs_rad << " rad, lag " << m.lag_s * 1e3 << " ms, rms without lag and offset "
-            << m.rms_after_lag_offset_rad << " rad" << std::endl;
+            << m.rms_after_lag_offset_rad << " rad, " << m.out_of_step
+            << " samples out of step (the simulator skipped their command)" << std::endl;
 }
 
 void WriteJson(const std::string& path, const TwinStats& s, int64_t rejected, int64_t dropped) {
@@ -41,6 +42,7 @@ void WriteJson(const std::string& path, const TwinStats& s, int64_t rejected, in
                       {"rejected", rejected}};
   const auto& m = s.measured;
   j["measured"] = {{"samples", m.samples},
+                   {"out_of_step", m.out_of_step},
                    {"rms_rad", m.rms_rad},
                    {"max_abs_rad", m.max_abs_rad},
                    {"worst_joint", m.worst_joint},

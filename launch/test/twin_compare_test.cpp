@@ -191,3 +191,34 @@ TEST(TwinCompareTest, RecentCoversOnlyTheLastWindowAndNamesTheWorstJoint) {
 
 }  // namespace
 }  // namespace hexapod::launch
+
+namespace hexapod::launch {
+namespace {
+
+TEST(TwinCompareTest, LeavesOutWhatFollowsACommandTheSimulatorSkipped) {
+  // The simulator's state at the end of each period, the hardware's 5 ms into it; the
+  // simulator never executed command 6 (it held 5 for two periods, then took 7), so the two
+  // ran different commands around ticks 6 and 7: those hardware samples are not compared.
+  TwinComparer c;
+  for (int64_t tick = 1; tick <= 12; ++tick) {
+    if (tick != 6) {
+      joint_state_t sim = State(joint_state_t::SOURCE_SIM, tick, 0.1 * tick);
+      sim.sample_offset_us = 20000;
+      c.Add(sim);
+    }
+    // 0.001 rad off the simulator's line through its states at the period ends.
+    joint_state_t hw = State(joint_state_t::SOURCE_HARDWARE, tick, 0.1 * (tick - 1) + 0.026);
+    hw.sample_offset_us = 5000;
+    if (tick == 6 || tick == 7) hw = State(joint_state_t::SOURCE_HARDWARE, tick, 5.0);
+    hw.sample_offset_us = 5000;
+    c.Add(hw);
+  }
+  const TwinMeasure m = c.Stats().measured;
+  // Tick 1 has no tick 0 before it; ticks 6 and 7 follow the skipped command.
+  EXPECT_EQ(m.out_of_step, 3);
+  EXPECT_GT(m.samples, 5);
+  EXPECT_NEAR(m.max_abs_rad, 0.001, 1e-9);  // the 5.0 rad samples are not in it
+}
+
+}  // namespace
+}  // namespace hexapod::launch

@@ -6,7 +6,9 @@
 # (HEXAPOD_TWIN_DIVERGENCE, recorded in the log) and that its measured figures agree with an
 # independent interpolation of the logged joint states (here in awk, from the CSV export):
 # each hardware sample against the simulator interpolated linearly at its instant,
-# 0.02 s x cmd_tick + sample_offset_us, neighbours at most two periods apart.
+# 0.02 s x cmd_tick + sample_offset_us, neighbours at most 1.5 periods apart, and only where
+# the simulator has states of the sample's command and of the one before (it did not skip
+# them).
 source "$(dirname "$0")/lib.sh"
 printf "0 stand\n2.5 walk vx=0.04\n8.5 neutral\n9.5 end\n" >"$work/walk.txt"
 
@@ -31,15 +33,19 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
 cat "$work/offline.txt"
 tool=$(sed -n 's/^twin measured: \([0-9]*\) samples, rms \([^ ]*\) rad, max \([^ ]*\) rad.*/\1 \2 \3/p' "$work/offline.txt")
 "$bin/hexapod-log" export "$log" --channel HEXAPOD_JOINT_STATE --format csv >"$work/states.csv"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  $c["source"] == 1 && $c["cmd_tick"] >= 0 { print $c["cmd_tick"] }' "$work/states.csv" >"$work/sim_ticks.txt"
 mine=$(awk -F, '
   NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   $c["cmd_tick"] >= 0 && $c["sample_offset_us"] >= 0 && ($c["source"] == 1 || $c["source"] == 2) {
     line = (20000 * $c["cmd_tick"] + $c["sample_offset_us"]) " " NR " " $c["source"]
     for (j = 0; j < 18; j++) line = line " " $(c["position_leg1_hip"] + j) " " ($(c["valid_leg1_hip"] + j) == "true")
-    print line
-  }' "$work/states.csv" | sort -n -k1,1 -k2,2 | awk '
+    print line " " $c["cmd_tick"]
+  }' "$work/states.csv" | sort -n -k1,1 -k2,2 | awk -v ticks="$work/sim_ticks.txt" '
+  BEGIN { while ((getline x < ticks) > 0) simtick[x] = 1 }
   # The simulator: p = its last sample at time pt, f = its first at pt, q = the next one at t.
   function compare(k, a, x,   j, d, s, any) {  # hardware sample k; a = 0: on sample x (f or q)
+    if (!((hc[k] in simtick) && ((hc[k] - 1) in simtick))) return
     any = 0
     for (j = 0; j < 18; j++) {
       if (!hv[k, j]) continue
@@ -53,7 +59,7 @@ mine=$(awk -F, '
   {
     t = $1
     if ($3 == 2) {                        # hardware: on the last simulator time, else wait
-      m++; ht[m] = t
+      m++; ht[m] = t; hc[m] = $40
       for (j = 0; j < 18; j++) { hp[m, j] = $(4 + 2 * j); hv[m, j] = $(5 + 2 * j) }
       if (have && t == pt) { compare(m, 0, "f"); m-- }
       next
@@ -62,7 +68,7 @@ mine=$(awk -F, '
     keep("q")
     for (k = 1; k <= m; k++) {            # the hardware samples since the last simulator time
       if (ht[k] == t) compare(k, 0, "q")
-      else if (have && t - pt <= 40000) compare(k, (ht[k] - pt) / (t - pt))
+      else if (have && t - pt <= 30000) compare(k, (ht[k] - pt) / (t - pt))
     }
     m = 0
     for (j = 0; j < 18; j++) { p["p", j] = p["f", j] = p["q", j]; v["p", j] = v["f", j] = v["q", j] }
