@@ -11,7 +11,6 @@ namespace hexapod::servo::emu {
 namespace {
 
 constexpr double kGravity = 9.81;
-constexpr double kServoTicksPerRad = xl430::kTicksPerRevolution / (2.0 * std::numbers::pi);
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -182,12 +181,7 @@ std::array<double, kNumJoints> DynamicLoad::HornTorques(const std::array<double,
     const JointCalibration& c = calibration_.joints[j];
     q[j] = (ticks[j] - c.zero_offset_ticks) / (c.direction * c.ticks_per_rad);
   }
-  std::array<double, kNumJoints> tau = JointTorques(q);
-  for (int j = 0; j < kNumJoints; ++j) {
-    const JointCalibration& c = calibration_.joints[j];
-    tau[j] *= c.direction * kServoTicksPerRad / c.ticks_per_rad;  // joint N m -> horn N m
-  }
-  return tau;
+  return HornTorquesOf(calibration_, JointTorques(q));
 }
 
 }  // namespace hexapod::servo::emu

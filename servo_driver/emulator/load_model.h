@@ -7,9 +7,11 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 
 #include "robot_model/description.h"
 #include "servo_driver/calibration.h"
+#include "servo_driver/control_table.h"
 
 namespace hexapod::servo::emu {
 
@@ -30,5 +32,16 @@ class LoadModel {
 
   virtual const Calibration& calibration() const = 0;
 };
+
+/// Joint torques (N m about each joint, + turns the joint +) as torques on the horns.
+inline std::array<double, kNumJoints> HornTorquesOf(const Calibration& calibration,
+                                                    std::array<double, kNumJoints> tau) {
+  constexpr double kServoTicksPerRad = xl430::kTicksPerRevolution / (2.0 * std::numbers::pi);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const JointCalibration& c = calibration.joints[j];
+    tau[j] *= c.direction * kServoTicksPerRad / c.ticks_per_rad;
+  }
+  return tau;
+}
 
 }  // namespace hexapod::servo::emu

@@ -11,7 +11,6 @@ namespace hexapod::servo::emu {
 namespace {
 
 constexpr double kGravity = 9.81;
-constexpr double kServoTicksPerRad = xl430::kTicksPerRevolution / (2.0 * std::numbers::pi);
 
 }  // namespace
 
@@ -98,12 +97,7 @@ std::array<double, kNumJoints> StaticLoad::ServoTorques(
   for (int j = 0; j < kNumJoints; ++j) {
     q[j] = calibration_.joints[j].TicksToRad(std::llround(ticks[j]));
   }
-  std::array<double, kNumJoints> tau = JointTorques(q);
-  for (int j = 0; j < kNumJoints; ++j) {
-    const JointCalibration& c = calibration_.joints[j];
-    tau[j] *= c.direction * kServoTicksPerRad / c.ticks_per_rad;  // joint N m -> horn N m
-  }
-  return tau;
+  return HornTorquesOf(calibration_, JointTorques(q));
 }
 
 }  // namespace hexapod::servo::emu
