@@ -35,10 +35,7 @@ DynamicLoad::DynamicLoad(const RobotDescription& robot, const Calibration& calib
       weight_n_(robot.TotalMassKg() * kGravity),
       friction_(robot.ground_friction),
       radius_(robot.foot_radius_m),
-      femur_kg_(robot.femur.mass_kg),
-      tibia_kg_(robot.tibia.mass_kg),
-      l4_(robot.L(4)),
-      l5_(robot.L(5)) {
+      link_weights_(robot) {
   for (int leg = 0; leg < kNumLegs; ++leg) legs_.emplace_back(robot, leg);
 }
 
@@ -163,14 +160,7 @@ std::array<double, kNumJoints> DynamicLoad::JointTorques(const std::array<double
     const Eigen::Vector3d t = jacobian[leg].transpose() * (body_.linear().transpose() * force);
     for (int j = 0; j < kJointsPerLeg; ++j) tau[JointIndex(leg, j)] += t(j);
   }
-  // The links' own weight, as in StaticLoad (the body taken level).
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double q2 = q[JointIndex(leg, 1)], q23 = q2 + q[JointIndex(leg, 2)];
-    const double c2 = std::cos(q2), s23 = std::sin(q23);
-    tau[JointIndex(leg, 1)] -=
-        kGravity * (femur_kg_ * l4_ * c2 / 2 + tibia_kg_ * (l4_ * c2 + l5_ * s23 / 2));
-    tau[JointIndex(leg, 2)] -= kGravity * tibia_kg_ * l5_ * s23 / 2;
-  }
+  link_weights_.AddTo(q, &tau);  // the links' own weight, as in StaticLoad
   return tau;
 }
 

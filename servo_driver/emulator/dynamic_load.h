@@ -91,7 +91,7 @@ class DynamicLoad : public LoadModel {
   Calibration calibration_;
   Params params_;
   double weight_n_, friction_, radius_;
-  double femur_kg_, tibia_kg_, l4_, l5_;
+  LinkWeights link_weights_;
 
   bool started_ = false;
   Eigen::Isometry3d body_ = Eigen::Isometry3d::Identity();

@@ -18,10 +18,7 @@ StaticLoad::StaticLoad(const RobotDescription& robot, const Calibration& calibra
     : calibration_(calibration),
       weight_n_(robot.TotalMassKg() * kGravity),
       friction_(robot.ground_friction),
-      femur_kg_(robot.femur.mass_kg),
-      tibia_kg_(robot.tibia.mass_kg),
-      l4_(robot.L(4)),
-      l5_(robot.L(5)) {
+      link_weights_(robot) {
   for (int leg = 0; leg < kNumLegs; ++leg) legs_.emplace_back(robot, leg);
 }
 
@@ -60,16 +57,7 @@ std::array<double, kNumJoints> StaticLoad::JointTorques(
       aw.completeOrthogonalDecomposition().solve(Eigen::Vector3d(weight_n_, 0, 0));
   const Eigen::VectorXd f = w.asDiagonal() * a.transpose() * lambda;
   std::array<double, kNumJoints> tau{};
-  // The links' own weight, each at the middle of its capsule (joint to joint): the hip axis
-  // is vertical; a link's height in the leg's plane is h = L4 s2 / 2 (femur) and
-  // L4 s2 - L5 c23 / 2 (tibia), and gravity's torque is -m g dh/dq.
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double q2 = q[JointIndex(leg, 1)], q23 = q2 + q[JointIndex(leg, 2)];
-    const double c2 = std::cos(q2), s23 = std::sin(q23);
-    tau[JointIndex(leg, 1)] -=
-        kGravity * (femur_kg_ * l4_ * c2 / 2 + tibia_kg_ * (l4_ * c2 + l5_ * s23 / 2));
-    tau[JointIndex(leg, 2)] -= kGravity * tibia_kg_ * l5_ * s23 / 2;
-  }
+  link_weights_.AddTo(q, &tau);  // the links' own weight
   for (int k = 0; k < n; ++k) {
     const double fz = std::max(0.0, f(k));
     if (!std::isfinite(fz)) continue;

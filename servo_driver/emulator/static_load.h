@@ -47,7 +47,7 @@ class StaticLoad : public LoadModel {
   Calibration calibration_;
   double weight_n_;
   double friction_;  // Coulomb coefficient of the foot on the ground
-  double femur_kg_, tibia_kg_, l4_, l5_;
+  LinkWeights link_weights_;
 };
 
 }  // namespace hexapod::servo::emu
