@@ -35,6 +35,11 @@ hexapod_add_script_test(NAME flags_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flag
 foreach(t mission restart stop swap lan five_legs twin identify)
   hexapod_add_script_test(NAME e2e_${t}_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${t}_test.sh TIMEOUT 180)
 endforeach()
+# These two measure the servos' timing (identification fits the response read as fast as the
+# bus answers; the twin compares trajectories in time): alone, so that another test's load
+# does not starve their reads (a shared core once halved a joint's reads and put the fitted
+# backlash 15 % off).
+set_tests_properties(e2e_identify_test e2e_twin_test PROPERTIES RUN_SERIAL TRUE)
 
 # Packages: the Debian packages built, extracted into a fresh root and run from there with the
 # trees hidden; a robot-only configure that sees no SDL2, OpenGL, ODE or Java (tests/packaging).
