@@ -59,6 +59,10 @@ void MissionReporter::OnStatus(const gait_status_t& s) {
   have_status_ = true;
   report_.touchdown_wait_ticks = s.touchdown_wait_count;
   report_.touchdown_timeouts = s.touchdown_timeout_count;
+  report_.early_touchdowns = s.early_touchdown_count;
+  report_.blocked_touchdowns = s.blocked_touchdown_count;
+  report_.search_limits = s.search_limit_count;
+  report_.ground_height_m = s.ground_height_m;
   report_.rejects.clear();
   for (int i = 0; i < s.num_rejects; ++i) report_.rejects[s.reject_reason[i]] = s.reject_count[i];
   report_.deadman_ticks += s.deadman;
@@ -93,8 +97,14 @@ std::string FormatReport(const MissionReport& r) {
      << " m)\n"
      << "  walking                   " << r.walking_time_s << " s at " << r.walking_speed_m_s
      << " m/s, " << r.walking_swings << " swings, " << r.touchdown_wait_ticks
-     << " ticks waiting for touch-down (" << r.touchdown_timeouts << " timed out)\n"
-     << "  heading change            " << r.heading_change_rad << " rad\n"
+     << " ticks waiting for touch-down (" << r.touchdown_timeouts << " timed out)\n";
+  // Only with adaptive footing (the blind gait never counts these).
+  if (r.early_touchdowns || r.blocked_touchdowns || r.search_limits || r.ground_height_m != 0) {
+    os << "  adaptive footing          " << r.early_touchdowns << " feet stopped early, "
+       << r.blocked_touchdowns << " found stopped, " << r.search_limits
+       << " at the search depth; ground " << r.ground_height_m << " m from the start\n";
+  }
+  os << "  heading change            " << r.heading_change_rad << " rad\n"
      << "  max tilt                  " << r.max_tilt_rad << " rad\n";
   if (r.pose_samples > 0) {
     os << "  body poses: all six feet in contact in " << r.pose_samples_all_feet_down << " of "
@@ -120,6 +130,10 @@ std::string ReportJson(const MissionReport& r) {
                       {"walking_swings", r.walking_swings},
                       {"touchdown_wait_ticks", r.touchdown_wait_ticks},
                       {"touchdown_timeouts", r.touchdown_timeouts},
+                      {"early_touchdowns", r.early_touchdowns},
+                      {"blocked_touchdowns", r.blocked_touchdowns},
+                      {"search_limits", r.search_limits},
+                      {"ground_height_m", r.ground_height_m},
                       {"heading_change_rad", r.heading_change_rad},
                       {"max_tilt_rad", r.max_tilt_rad},
                       {"pose_samples", r.pose_samples},

@@ -33,6 +33,10 @@ struct MissionReport {
   int64_t walking_swings = 0;        // walking swings completed (phase changes while walking)
   int64_t touchdown_wait_ticks = 0;  // from the last gait status: ticks waited for touch-down
   int64_t touchdown_timeouts = 0;    // swings that ended without their feet measured down
+  // Adaptive footing, from the last gait status: feet stopped early by their load, found
+  // stopped by their position, at the search depth; the ground height under the feet (m).
+  int64_t early_touchdowns = 0, blocked_touchdowns = 0, search_limits = 0;
+  double ground_height_m = 0;
 };
 
 class MissionReporter {

@@ -83,6 +83,18 @@ TEST(MissionReportTest, CountsWalkingSwingsAndTouchdownWaits) {
   EXPECT_EQ(r.Report().touchdown_wait_ticks, 17);
   EXPECT_EQ(r.Report().touchdown_timeouts, 1);
   EXPECT_NE(ReportJson(r.Report()).find("\"walking_swings\": 3"), std::string::npos);
+  // The blind gait: no adaptive-footing line.
+  EXPECT_EQ(FormatReport(r.Report()).find("adaptive footing"), std::string::npos);
+  s.early_touchdown_count = 4;
+  s.search_limit_count = 1;
+  s.ground_height_m = 0.03;
+  r.OnStatus(s);
+  const std::string text = FormatReport(r.Report());
+  EXPECT_NE(text.find("adaptive footing          4 feet stopped early, 0 found stopped, 1 at the "
+                      "search depth; ground 0.030 m"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(ReportJson(r.Report()).find("\"early_touchdowns\": 4"), std::string::npos);
 }
 
 }  // namespace
