@@ -102,7 +102,7 @@ std::string FormatReport(const MissionReport& r) {
   if (r.early_touchdowns || r.blocked_touchdowns || r.search_limits || r.ground_height_m != 0) {
     os << "  adaptive footing          " << r.early_touchdowns << " feet stopped early, "
        << r.blocked_touchdowns << " found stopped, " << r.search_limits
-       << " at the search depth; ground " << r.ground_height_m << " m from the start\n";
+       << " at the search depth; body raised " << r.ground_height_m << " m with the ground\n";
   }
   os << "  heading change            " << r.heading_change_rad << " rad\n"
      << "  max tilt                  " << r.max_tilt_rad << " rad\n";

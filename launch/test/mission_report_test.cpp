@@ -91,7 +91,7 @@ TEST(MissionReportTest, CountsWalkingSwingsAndTouchdownWaits) {
   r.OnStatus(s);
   const std::string text = FormatReport(r.Report());
   EXPECT_NE(text.find("adaptive footing          4 feet stopped early, 0 found stopped, 1 at the "
-                      "search depth; ground 0.030 m"),
+                      "search depth; body raised 0.030 m with the ground"),
             std::string::npos)
       << text;
   EXPECT_NE(ReportJson(r.Report()).find("\"early_touchdowns\": 4"), std::string::npos);
