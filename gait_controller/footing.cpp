@@ -1,7 +1,7 @@
 // Adaptive footing (GaitCoreConfig::footing): a walking swing puts its feet down where their
 // loads say the ground is, and the body follows the ground's height.
 //   - Early touch: a foot whose contact estimate comes back in Eq. 4's descending half (after
-//     it went at lift-off) stops where it is commanded and moves with the stance from then on.
+//     it went at lift-off) stops where it touched and moves with the stance from then on.
 //   - Search: a foot still in the air at its nominal landing height goes on down, a limited
 //     depth, until its contact comes.
 //   - Body height: the body rises and lowers with the mean height of the feet on the ground
@@ -9,8 +9,6 @@
 // The anchors of the feet that touched are where they touched: the stance reference is the
 // measured ground, not the ground the gait assumed.
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -56,9 +54,7 @@ void GaitCore::DetectLanding() {
     const bool down = s_.contact[i] && (s_.swing.left_ground[i] ? descending : k >= s_.swing.k_max);
     if (!down) continue;
     if (k < s_.swing.k_max) ++s_.early_touchdown_count;
-    s_.anchor[i].z() = LandingHeight(i);
-    s_.height[i] = 0;
-    s_.swing.landed[i] = true;
+    Land(i);
   }
 }
 
@@ -82,8 +78,7 @@ bool GaitCore::SearchForGround() {
     if (s_.swing.blocked_ticks[i] >= kBlockedTicks || at_limit) {
       if (at_limit && s_.swing.blocked_ticks[i] < kBlockedTicks) ++s_.search_limit_count;
       if (!at_limit) ++s_.blocked_touchdown_count;
-      s_.anchor[i].z() = LandingHeight(i);  // stands where it is
-      s_.swing.landed[i] = true;
+      Land(i);  // stands where it is
       continue;
     }
     // Down by one step, but never more than kSearchLeadM below where the foot is measured: a
@@ -98,6 +93,13 @@ bool GaitCore::SearchForGround() {
   return searching;
 }
 
+void GaitCore::Land(int leg) {
+  const double z = LandingHeight(leg);
+  if (std::isfinite(z)) s_.anchor[leg].z() = z;  // else where it was sent
+  s_.height[leg] = 0;
+  s_.swing.landed[leg] = true;
+}
+
 double GaitCore::LandingHeight(int leg) const {
   // Where the foot is measured, above the plane through the measured feet on the ground, put
   // above the plane through their anchors: the legs' sag under load and the body's tilt are in
@@ -105,22 +107,14 @@ double GaitCore::LandingHeight(int leg) const {
   std::array<bool, kNumLegs> ground;
   for (int i = 0; i < kNumLegs; ++i) ground[i] = i != leg && OnGround(i);
   const double clearance = MeasuredClearance(model_.kin, s_.measured, ground)[leg];
-  const Eigen::Vector3d foot = model_.kin.leg(leg).FootPosition(s_.measured[leg]);
-  if (!std::isfinite(clearance)) return foot.z();
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-  for (int i = 0; i < kNumLegs; ++i) {
-    if (!ground[i]) continue;
-    const Eigen::Vector3d row(1, s_.anchor[i].x(), s_.anchor[i].y());
-    ata += row * row.transpose();
-    atb += row * s_.anchor[i].z();
-  }
-  if (!(std::abs(ata.determinant()) > 1e-12)) return foot.z();
-  const Eigen::Vector3d plane = ata.ldlt().solve(atb);
+  const std::optional<Eigen::Vector3d> plane = PlaneThrough(s_.anchor, ground);
+  if (!std::isfinite(clearance) || !plane)
+    return model_.kin.leg(leg).FootPosition(s_.measured[leg]).z();
   // Within the dead band, on the plane: the pressing foot lifts the body a little, and that
   // small bias (0.2 to 0.7 mm measured on flat ground) would add up landing after landing.
   const double step = std::abs(clearance) < kLandingDeadBandM ? 0.0 : clearance;
-  return plane[0] + plane[1] * s_.anchor[leg].x() + plane[2] * s_.anchor[leg].y() + step;
+  const Eigen::Vector3d& a = s_.anchor[leg];
+  return (*plane)[0] + (*plane)[1] * a.x() + (*plane)[2] * a.y() + step;
 }
 
 double GaitCore::GroundHeightGoal() const {
@@ -139,18 +133,15 @@ double GaitCore::GroundHeightGoal() const {
 
 Eigen::Vector2d GaitCore::GroundPlaneAttitude() const {
   const Eigen::Isometry3d to_neutral = ToNeutral();
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  FootArray feet;
+  std::array<bool, kNumLegs> ground;
   for (int i = 0; i < kNumLegs; ++i) {
-    if (!OnGround(i)) continue;
-    const Eigen::Vector3d p = to_neutral * s_.anchor[i];
-    const Eigen::Vector3d row(1, p.x(), p.y());
-    ata += row * row.transpose();
-    atb += row * p.z();
+    feet[i] = to_neutral * s_.anchor[i];
+    ground[i] = OnGround(i);
   }
-  if (!(std::abs(ata.determinant()) > 1e-12)) return Eigen::Vector2d::Zero();
-  const Eigen::Vector3d plane = ata.ldlt().solve(atb);  // z = a + b x + c y
-  const double b = plane[1], c = plane[2];
+  const std::optional<Eigen::Vector3d> plane = PlaneThrough(feet, ground);  // z = a + b x + c y
+  if (!plane) return Eigen::Vector2d::Zero();
+  const double b = (*plane)[1], c = (*plane)[2];
   // The body's z axis along the plane's normal (-b, -c, 1): RotY(pitch) RotX(roll) z.
   return {std::asin(c / std::sqrt(1 + b * b + c * c)), std::atan(-b)};
 }

@@ -239,6 +239,7 @@ class GaitCore {
   bool SearchForGround();    // at the end of a swing: lower the feet still in the air one tick?
   bool OnGround(int leg) const;
   double LandingHeight(int leg) const;  // the anchor's height for a foot that touched
+  void Land(int leg);                   // the swing's foot is down: where it touched
   double GroundHeightGoal() const;
   // Failed legs (failed_legs.cpp).
   const GaitTable& TableInForce() const;

@@ -13,27 +13,33 @@ void GaitCore::SetMeasured(const LegJointArray* q) {
   if (q) s_.measured = *q;
 }
 
-std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
-                                               const LegJointArray& measured,
-                                               const std::array<bool, kNumLegs>& stance) {
-  FootArray feet;
+std::optional<Eigen::Vector3d> PlaneThrough(const FootArray& points,
+                                            const std::array<bool, kNumLegs>& use) {
   int n = 0;
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atb = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumLegs; ++i) {
-    feet[i] = kin.leg(i).FootPosition(measured[i]);
-    if (!stance[i]) continue;
-    const Eigen::Vector3d row(1, feet[i].x(), feet[i].y());
+    if (!use[i]) continue;
+    const Eigen::Vector3d row(1, points[i].x(), points[i].y());
     ata += row * row.transpose();
-    atb += row * feet[i].z();
+    atb += row * points[i].z();
     ++n;
   }
+  if (n < 3 || !(std::abs(ata.determinant()) > 1e-12)) return std::nullopt;
+  return Eigen::Vector3d(ata.ldlt().solve(atb));
+}
+
+std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
+                                               const LegJointArray& measured,
+                                               const std::array<bool, kNumLegs>& stance) {
+  FootArray feet;
+  for (int i = 0; i < kNumLegs; ++i) feet[i] = kin.leg(i).FootPosition(measured[i]);
   std::array<double, kNumLegs> out;
   out.fill(std::numeric_limits<double>::quiet_NaN());
-  if (n < 3 || !(std::abs(ata.determinant()) > 1e-12)) return out;
-  const Eigen::Vector3d plane = ata.ldlt().solve(atb);  // z = a + b x + c y
+  const std::optional<Eigen::Vector3d> plane = PlaneThrough(feet, stance);  // z = a + b x + c y
+  if (!plane) return out;
   for (int i = 0; i < kNumLegs; ++i)
-    out[i] = feet[i].z() - (plane[0] + plane[1] * feet[i].x() + plane[2] * feet[i].y());
+    out[i] = feet[i].z() - ((*plane)[0] + (*plane)[1] * feet[i].x() + (*plane)[2] * feet[i].y());
   return out;
 }
 

@@ -4,12 +4,19 @@
 // measures it. The core waits at the end of a swing until its feet are down
 // (GaitCore::AwaitTouchdown, touchdown.cpp).
 
+#include <Eigen/Core>
 #include <array>
+#include <optional>
 
 #include "gait_controller/gait_core_config.h"
 #include "robot_model/kinematics.h"
 
 namespace hexapod::gait {
+
+/// The least-squares plane z = a + b x + c y through the points marked in `use`, as (a, b, c);
+/// nullopt when they span no plane (fewer than three, or in a line).
+std::optional<Eigen::Vector3d> PlaneThrough(const FootArray& points,
+                                            const std::array<bool, kNumLegs>& use);
 
 /// Touch-down confirmation's measure: each foot's height (m) above the ground as the robot
 /// itself measures it, the least-squares plane z = a + b x + c y through the measured feet
