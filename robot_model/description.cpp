@@ -4,8 +4,10 @@
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <string>
 
 #include "robot_model/data_files.h"
+#include "robot_model/fnv1a.h"
 #include "robot_model/toml_reader.h"
 
 namespace hexapod {
@@ -136,12 +138,8 @@ std::string DefaultConfigPath() { return DataFile("config/tigerbug.toml", "HEXAP
 int64_t FileHash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return 0;
-  uint64_t h = 14695981039346656037ull;
-  for (auto it = std::istreambuf_iterator<char>(in); it != std::istreambuf_iterator<char>(); ++it) {
-    h ^= static_cast<unsigned char>(*it);
-    h *= 1099511628211ull;
-  }
-  return static_cast<int64_t>(h);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return static_cast<int64_t>(Fnv1a(kFnv1aOffset, bytes));
 }
 
 }  // namespace hexapod

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string_view>
 #include <vector>
 
 #include "gait_controller/controller_lcm.h"
 #include "robot_model/attitude.h"
+#include "robot_model/fnv1a.h"
 #include "sim_ode/lockstep_walk.h"
 #include "sim_ode/sim_lcm.h"
 
@@ -16,12 +18,9 @@ namespace {
 using Contacts = std::array<bool, kNumLegs>;
 
 void Hash(uint64_t* h, double v) {
-  uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  for (int i = 0; i < 8; ++i) {
-    *h ^= (bits >> (8 * i)) & 0xff;
-    *h *= 1099511628211ull;
-  }
+  char bytes[sizeof v];
+  std::memcpy(bytes, &v, sizeof v);
+  *h = Fnv1a(*h, std::string_view(bytes, sizeof v));
 }
 
 // Touch-downs and lift-offs of the truth matched by the estimate within one tick, and
@@ -70,7 +69,7 @@ TerrainWalk WalkTerrain(const RobotDescription& robot, const Terrain& terrain,
   const Eigen::Vector2d start = sim.observation().truth.body.position.head<2>();
 
   TerrainWalk w;
-  w.truth_hash = 14695981039346656037ull;
+  w.truth_hash = kFnv1aOffset;
   std::vector<Contacts> truth, estimate;
   bool walking = true;
   for (int64_t n = 0; n < end; ++n) {
@@ -103,8 +102,7 @@ TerrainWalk WalkTerrain(const RobotDescription& robot, const Terrain& terrain,
       for (int a = 0; a < 3; ++a) Hash(&w.truth_hash, f[a]);
     if (n < walk_from) continue;
     if (st.walking && st.k == 0) ++w.swings;
-    const Eigen::Vector3d up = now.body.orientation * Eigen::Vector3d::UnitZ();
-    const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
+    const double tilt = Tilt(now.body.orientation);
     w.max_tilt_rad = std::max(w.max_tilt_rad, tilt);
     if (!w.fell && (tilt > o.fall_tilt_rad || sim.statistics().body_contact_steps > 0)) {
       w.fell = true;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "robot_model/fnv1a.h"
 #include "sweep/grid.h"
 #include "sweep/sweep_error.h"
 
@@ -56,11 +57,7 @@ SweepPlan ParsePlanJson(std::string_view text, std::string_view source) {
 }
 
 std::string PlanFingerprint(const SweepPlan& plan) {
-  uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bit
-  for (unsigned char c : PlanJson(plan)) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
+  const uint64_t h = Fnv1a(kFnv1aOffset, PlanJson(plan));
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
