@@ -186,11 +186,12 @@ class GaitCore {
   bool awaiting_touchdown() const { return s_.awaiting_touchdown; }
   int64_t touchdown_wait_count() const { return s_.touchdown_wait_count; }        // ticks waited
   int64_t touchdown_timeout_count() const { return s_.touchdown_timeout_count; }  // gave up
-  /// Adaptive footing: feet stopped before their nominal landing height, feet that reached the
-  /// search depth without touching, and the body's height with the ground under it (m).
+  /// Adaptive footing: feet stopped before their nominal landing height, searching feet found
+  /// stopped by their position error, feet that reached the search depth without touching,
+  /// and the body's height with the ground under it (m).
   int64_t early_touchdown_count() const { return s_.early_touchdown_count; }
-  int64_t search_limit_count() const { return s_.search_limit_count; }
   int64_t blocked_touchdown_count() const { return s_.blocked_touchdown_count; }
+  int64_t search_limit_count() const { return s_.search_limit_count; }
   double ground_height() const { return s_.ground_height; }
   /// The roll and pitch (rad) that put the body parallel to the least-squares plane through
   /// the feet on the ground, in the neutral frame; zero when they span no plane (footing.cpp).
