@@ -2,6 +2,7 @@
 
 #include <sys/select.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -54,11 +55,10 @@ bool IsValidChannelPattern(const std::string& pattern) {
 
 bool HandleFor(lcm::LCM& lcm, int timeout_ms) { return lcm.handleTimeout(timeout_ms) > 0; }
 
-void HandleUntil(lcm::LCM& lcm, int64_t deadline_us) {
+void HandleUntil(lcm::LCM& lcm, int64_t deadline_us, const std::function<bool()>& done) {
   const int fd = lcm.getFileno();
   while (!StopRequested()) {
-    const int64_t left = deadline_us - MonotonicMicros();
-    if (left <= 0) return;
+    const int64_t left = std::max<int64_t>(deadline_us - MonotonicMicros(), 0);
     fd_set fds;
     FD_ZERO(&fds);
     FD_SET(fd, &fds);
@@ -66,6 +66,7 @@ void HandleUntil(lcm::LCM& lcm, int64_t deadline_us) {
     const int r = select(fd + 1, &fds, nullptr, nullptr, &tv);
     if (r > 0) lcm.handle();
     if (r < 0 && errno != EINTR) return;
+    if (left == 0 || (r > 0 && done && done())) return;
   }
 }
 

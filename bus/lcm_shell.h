@@ -4,6 +4,7 @@
 // include this: it reads clocks and opens sockets.
 
 #include <cstdint>
+#include <functional>
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <string>
@@ -40,8 +41,9 @@ bool IsValidChannelPattern(const std::string& pattern);
 bool HandleFor(lcm::LCM& lcm, int timeout_ms);
 
 /// Dispatches messages as they arrive until the monotonic time `deadline_us`
-/// (MonotonicMicros), or until a stop is requested.
-void HandleUntil(lcm::LCM& lcm, int64_t deadline_us);
+/// (MonotonicMicros), or until a stop is requested, or, with `done`, until `done()` is true
+/// after a message. A deadline already passed still dispatches one message waiting.
+void HandleUntil(lcm::LCM& lcm, int64_t deadline_us, const std::function<bool()>& done = {});
 
 /// The one pacing loop: a fixed-period schedule on the monotonic clock, handling messages
 /// while it waits.

@@ -74,6 +74,7 @@ void TwinComparer::Keep(const joint_state_t& state, std::vector<Sample>* samples
   }
   Sample s;
   s.cmd_tick = state.cmd_tick;
+  s.offset_us = state.sample_offset_us;
   s.t_us = std::llround(config_.command_period_s * 1e6 * static_cast<double>(state.cmd_tick)) +
            state.sample_offset_us;
   for (int j = 0; j < kNumJoints; ++j) {
@@ -85,7 +86,11 @@ void TwinComparer::Keep(const joint_state_t& state, std::vector<Sample>* samples
   auto at = samples->end();
   while (at != samples->begin() && (at - 1)->t_us > s.t_us) --at;
   samples->insert(at, s);
-  if (samples == &sim_samples_) sim_ticks_.insert(s.cmd_tick);
+  auto& applied = samples == &sim_samples_ ? sim_applied_us_ : hw_applied_us_;
+  // A source time before its own offset is bad; such a command counts as not applied.
+  if (state.utime >= state.sample_offset_us) {
+    applied.emplace(s.cmd_tick, state.utime - state.sample_offset_us);
+  }
   if (samples == &hw_samples_) newest_hw_us_ = std::max(newest_hw_us_, s.t_us);
 }
 
@@ -125,10 +130,22 @@ TwinMeasure TwinComparer::Measure(int64_t from_us, bool with_lag) const {
   // 5 rad/s) for a straight line across the gap to stand in for it.
   const int64_t max_gap_us = std::llround(1.5 * config_.command_period_s * 1e6);
 
-  // Both executed the same commands around the sample: the simulator has its command and
-  // the one before.
+  // Both executed the same commands at the same times before the sample (out_of_step).
+  const int64_t period_us = std::llround(config_.command_period_s * 1e6);
+  auto held_a_period = [&](const std::map<int64_t, int64_t>& applied, int64_t tick) {
+    const auto from = applied.find(tick), to = applied.find(tick + 1);
+    if (from == applied.end() || to == applied.end()) return false;
+    const int64_t held = to->second - from->second;  // both >= 0: no overflow
+    return held >= period_us - period_us / 4 && held <= period_us + period_us / 4;
+  };
   auto in_step = [&](const Sample& h) {
-    return sim_ticks_.count(h.cmd_tick) > 0 && sim_ticks_.count(h.cmd_tick - 1) > 0;
+    if (h.offset_us > period_us + period_us / 4) return false;
+    for (const auto* applied : {&sim_applied_us_, &hw_applied_us_}) {
+      if (!held_a_period(*applied, h.cmd_tick - 2) || !held_a_period(*applied, h.cmd_tick - 1)) {
+        return false;
+      }
+    }
+    return true;
   };
 
   // Zero lag: per joint and per phase.

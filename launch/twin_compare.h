@@ -7,7 +7,8 @@
 //  - measured: each state is placed on one time axis, command period x cmd_tick +
 //    sample_offset_us (the time since its command was applied), and the simulator's
 //    trajectory is interpolated linearly at the hardware's sample instants (not across a
-//    simulator gap of more than 1.5 periods: a state is missing there). From those
+//    simulator gap of more than 1.5 periods: a state is missing there), where both sides
+//    ran the same commands at the same times (TwinMeasure::out_of_step). From those
 //    differences: rms and max per joint and per phase (stance, swing: from the gait status'
 //    `lifted` flags), the lag of the hardware behind the simulator by cross-correlation, and
 //    the steady offset per joint.
@@ -16,7 +17,6 @@
 #include <array>
 #include <cstdint>
 #include <map>
-#include <set>
 #include <vector>
 
 #include "hexapod/joint_state_t.hpp"
@@ -30,8 +30,11 @@ using JointFigures = std::array<double, kNumJoints>;
 /// radians; times in seconds.
 struct TwinMeasure {
   int64_t samples = 0;  // hardware samples with a simulated trajectory around them
-  // Hardware samples left out because the simulator has no state of their command or of the
-  // one before: it skipped that command (late on the bus) and executed others meanwhile.
+  // Hardware samples left out because the two sides did not run the same commands at the
+  // same times before them. A sample of command k is in step when each side applied k-2,
+  // k-1 and k (the simulator skips a command that comes late for its period), held k-2 and
+  // k-1 for a period within 25 % (a command late on the bus, on its own clock: the states'
+  // utime - sample_offset_us), and the sample is not more than 1.25 periods after k.
   int64_t out_of_step = 0;
   double rms_rad = 0;  // over all joints and samples, at zero lag
   double max_abs_rad = 0;
@@ -92,6 +95,7 @@ class TwinComparer {
   struct Sample {
     int64_t t_us = 0;  // on the command time axis
     int64_t cmd_tick = 0;
+    int64_t offset_us = 0;  // since its command was applied
     JointFigures position{};
     std::array<bool, kNumJoints> valid{};
   };
@@ -111,7 +115,9 @@ class TwinComparer {
   // The measured comparison's history, in time order.
   std::vector<Sample> sim_samples_, hw_samples_;
   std::map<int64_t, std::array<bool, kNumLegs>> lifted_;
-  std::set<int64_t> sim_ticks_;  // the command ticks the simulator's states report
+  // When each source applied each command tick, on its own clock (utime - sample offset of
+  // its first state of that tick).
+  std::map<int64_t, int64_t> sim_applied_us_, hw_applied_us_;
   int64_t dropped_ = 0;
   int64_t newest_hw_us_ = -1;
 };

@@ -30,7 +30,8 @@ void Print(const TwinStats& s, int64_t rejected) {
   std::cout << "twin measured: " << m.samples << " samples, rms " << m.rms_rad << " rad, max "
             << m.max_abs_rad << " rad, lag " << m.lag_s * 1e3 << " ms, rms without lag and offset "
             << m.rms_after_lag_offset_rad << " rad, " << m.out_of_step
-            << " samples out of step (the simulator skipped their command)" << std::endl;
+            << " samples out of step (the two sides ran different commands or timings before them)"
+            << std::endl;
 }
 
 void WriteJson(const std::string& path, const TwinStats& s, int64_t rejected, int64_t dropped) {

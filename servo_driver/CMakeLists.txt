@@ -11,6 +11,7 @@ add_library(hexapod_servo_core STATIC
   driver_goals.cpp
   driver_health.cpp
   cycle_stats.cpp
+  cycle_schedule.cpp
   identify_plan.cpp
   identify_fit.cpp
   identify_run.cpp
@@ -50,6 +51,8 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME servo_identify_run_test SOURCES test/identify_run_test.cpp
                    LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_driver_test SOURCES test/driver_test.cpp LIBS hexapod_servo_emu_core)
+  hexapod_add_test(NAME servo_cycle_schedule_test SOURCES test/cycle_schedule_test.cpp
+                   LIBS hexapod_servo_core)
   hexapod_add_test(NAME servo_static_load_test SOURCES emulator/test/static_load_test.cpp
     LIBS hexapod_servo_emu_core)
   hexapod_add_test(NAME servo_dynamic_load_test SOURCES emulator/test/dynamic_load_test.cpp

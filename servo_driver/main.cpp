@@ -2,7 +2,8 @@
 // publishes their feedback on HEXAPOD_JOINT_STATE (source = hardware) and their health on
 // HEXAPOD_SERVO_STATUS. The logic is ServoDriver (driver.h); joint commands pass the command
 // gate first (bus/command_gate.h: signatures, one controller at a time). This file parses
-// flags, wires LCM and the serial port, and paces the loop. See servo_driver/README.md.
+// flags, wires LCM and the serial port, and paces the loop (cycle_schedule.h: a command
+// starts a cycle at once). See servo_driver/README.md.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "bus/robot_channels.h"
 #include "robot_model/description.h"
 #include "servo_driver/calibration.h"
+#include "servo_driver/cycle_schedule.h"
 #include "servo_driver/cycle_stats.h"
 #include "servo_driver/driver.h"
 #include "servo_driver/identify_command.h"
@@ -65,11 +67,15 @@ int Main(int argc, char** argv) {
   ServoDriver driver(robot, cal, o.driver, serial, timing);
 
   std::unique_ptr<lcm::LCM> lcm(bus::OpenLcm(o.bus.lcm_url));
+  const int64_t period_us = o.rate_hz > 0 ? static_cast<int64_t>(1e6 / o.rate_hz) : 0;
+  CycleSchedule schedule(period_us);
   bus::Inbox<joint_cmd_t> commands(
       *lcm, ch(channels::kJointCmd),
       [&](const joint_cmd_t& m) {
         const int64_t now = bus::MonotonicMicros();
-        if (gate.Admit(m, bus::WallTimeMicros(), now)) driver.OnCommand(FromLcm(m), now);
+        if (gate.Admit(m, bus::WallTimeMicros(), now) && driver.OnCommand(FromLcm(m), now)) {
+          schedule.OnCommand(now);
+        }
       },
       [&](bus::DecodeStatus s) {
         gate.CountReject(std::string("undecodable_") + bus::DecodeStatusName(s));
@@ -78,9 +84,7 @@ int Main(int argc, char** argv) {
   bus::NumberedPublisher<servo_status_t> statuses(*lcm, ch(channels::kServoStatus));
   bus::InstallStopHandlers();
 
-  const int64_t period_us = o.rate_hz > 0 ? static_cast<int64_t>(1e6 / o.rate_hz) : 0;
   const int64_t start_us = bus::MonotonicMicros();
-  bus::Pacer pacer(period_us);
   CycleStats stats;
   std::string latency_note;
   int64_t holder = 0;
@@ -112,11 +116,16 @@ int Main(int argc, char** argv) {
         if (!latency_note.empty()) Log("low latency: " + latency_note);
       }
     }
-    // Wait for the next cycle, handling commands as they come. Without a port there is
-    // nothing to pace against: idle at 100 Hz at most.
-    pacer.set_period_us(driver.status().port_open ? period_us
-                                                  : std::max<int64_t>(period_us, 10000));
-    pacer.WaitAndHandle(*lcm);
+    schedule.OnCycle(t0, bus::MonotonicMicros());
+    // Wait for the next cycle, handling messages as they come; an accepted command starts it
+    // at once (cycle_schedule.h). Without a port there is nothing to pace against: idle at
+    // 100 Hz at most.
+    if (driver.status().port_open) {
+      bus::HandleUntil(*lcm, schedule.NextDue(),
+                       [&] { return schedule.NextDue() <= bus::MonotonicMicros(); });
+    } else {
+      bus::HandleUntil(*lcm, std::max(schedule.NextDue(), t0 + 10000));
+    }
   }
   if (o.stats) std::fputs(stats.Line(driver.status()).c_str(), stdout);
   return 0;

@@ -64,6 +64,7 @@ joint_state_t Sampled(int8_t source, int64_t cmd_tick, int64_t offset_us, const 
   joint_state_t s = State(source, cmd_tick, 0.0);
   s.sample_offset_us = offset_us;
   const double t = cmd_tick * kPeriodS + offset_us * 1e-6;
+  s.utime = 1000000 + std::llround(t * 1e6);  // the source's clock: each command on time
   for (int j = 0; j < kNumJoints; ++j) s.position[j] = q(j, t);
   return s;
 }
@@ -92,7 +93,7 @@ TEST(TwinCompareTest, SameTrajectorySampledAtOtherInstantsMeasuresNearZero) {
   const TwinStats s = c.Stats();
   // Pairing the first states of a tick compares instants 17 ms apart: a large figure.
   EXPECT_GT(s.rms_rad, 0.02);
-  EXPECT_EQ(s.measured.samples, 398);  // tick 0's two hardware samples precede the sim's
+  EXPECT_EQ(s.measured.samples, 396);  // ticks 0 and 1 have no two commands before them
   EXPECT_LT(s.measured.max_abs_rad, kInterpolationRad);
   EXPECT_NEAR(s.measured.lag_s, 0.0, 0.001);
 }
@@ -195,29 +196,54 @@ TEST(TwinCompareTest, RecentCoversOnlyTheLastWindowAndNamesTheWorstJoint) {
 namespace hexapod::launch {
 namespace {
 
+// Each source's states on its own clock: a command applied at `applied_us`, sampled
+// `offset_us` later.
+joint_state_t Stamped(int8_t source, int64_t tick, double value, int64_t applied_us,
+                      int64_t offset_us) {
+  joint_state_t s = State(source, tick, value);
+  s.sample_offset_us = offset_us;
+  s.utime = applied_us + offset_us;
+  return s;
+}
+
 TEST(TwinCompareTest, LeavesOutWhatFollowsACommandTheSimulatorSkipped) {
   // The simulator's state at the end of each period, the hardware's 5 ms into it; the
   // simulator never executed command 6 (it held 5 for two periods, then took 7), so the two
-  // ran different commands around ticks 6 and 7: those hardware samples are not compared.
+  // ran different commands around ticks 6 to 8: those hardware samples are not compared.
   TwinComparer c;
   for (int64_t tick = 1; tick <= 12; ++tick) {
     if (tick != 6) {
-      joint_state_t sim = State(joint_state_t::SOURCE_SIM, tick, 0.1 * tick);
-      sim.sample_offset_us = 20000;
-      c.Add(sim);
+      c.Add(Stamped(joint_state_t::SOURCE_SIM, tick, 0.1 * tick, 20000 * tick, 20000));
     }
     // 0.001 rad off the simulator's line through its states at the period ends.
-    joint_state_t hw = State(joint_state_t::SOURCE_HARDWARE, tick, 0.1 * (tick - 1) + 0.026);
-    hw.sample_offset_us = 5000;
-    if (tick == 6 || tick == 7) hw = State(joint_state_t::SOURCE_HARDWARE, tick, 5.0);
-    hw.sample_offset_us = 5000;
-    c.Add(hw);
+    const double hw = tick >= 6 && tick <= 8 ? 5.0 : 0.1 * (tick - 1) + 0.026;
+    c.Add(Stamped(joint_state_t::SOURCE_HARDWARE, tick, hw, 20000 * tick, 5000));
   }
   const TwinMeasure m = c.Stats().measured;
-  // Tick 1 has no tick 0 before it; ticks 6 and 7 follow the skipped command.
-  EXPECT_EQ(m.out_of_step, 3);
-  EXPECT_GT(m.samples, 5);
+  // Ticks 1 and 2 have no two commands before them; ticks 6 to 8 follow the skipped one.
+  EXPECT_EQ(m.out_of_step, 5);
+  EXPECT_EQ(m.samples, 7);
   EXPECT_NEAR(m.max_abs_rad, 0.001, 1e-9);  // the 5.0 rad samples are not in it
+}
+
+TEST(TwinCompareTest, LeavesOutWhatFollowsACommandTheHardwareHeldLonger) {
+  // Command 6 reached the driver 12 ms late (a stall on the bus) and 7 on time: the
+  // hardware held 5 for 32 ms and 6 for 8 ms, while the simulator ran every command a
+  // period. The hardware's states then differ by what the timing did, not by the model:
+  // 5's sample 30 ms after it, and those of 6, 7 and 8, are not compared.
+  TwinComparer c;
+  auto applied = [](int64_t tick) { return 20000 * tick + (tick == 6 ? 12000 : 0); };
+  for (int64_t tick = 1; tick <= 12; ++tick) {
+    c.Add(Stamped(joint_state_t::SOURCE_SIM, tick, 0.1 * tick, 20000 * tick, 20000));
+    const bool timing = tick >= 6 && tick <= 8;
+    c.Add(Stamped(joint_state_t::SOURCE_HARDWARE, tick, timing ? 5.0 : 0.1 * (tick - 1) + 0.026,
+                  applied(tick), 5000));
+    if (tick == 5) c.Add(Stamped(joint_state_t::SOURCE_HARDWARE, 5, 5.0, applied(5), 30000));
+  }
+  const TwinMeasure m = c.Stats().measured;
+  EXPECT_EQ(m.out_of_step, 2 + 1 + 3);  // ticks 1 and 2; 5's late sample; 6, 7 and 8
+  EXPECT_EQ(m.samples, 7);
+  EXPECT_NEAR(m.max_abs_rad, 0.001, 1e-9);
 }
 
 }  // namespace
