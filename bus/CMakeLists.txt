@@ -28,6 +28,7 @@ if(HEXAPOD_BUILD_TESTS)
   hexapod_add_test(NAME bus_controller_lock_test SOURCES test/controller_lock_test.cpp)
   target_include_directories(bus_controller_lock_test PRIVATE ${PROJECT_SOURCE_DIR})
   hexapod_add_test(NAME bus_auth_test SOURCES test/auth_test.cpp LIBS hexapod_bus hexapod_test_support)
+  hexapod_add_test(NAME bus_lcm_shell_test SOURCES test/lcm_shell_test.cpp LIBS hexapod_bus)
   hexapod_add_test(NAME bus_command_gate_test SOURCES test/command_gate_test.cpp
     LIBS hexapod_bus hexapod_test_support)
 endif()

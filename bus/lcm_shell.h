@@ -57,7 +57,6 @@ class Pacer {
   /// Handles messages until the next deadline, then moves it one period on. A deadline
   /// missed by a whole period restarts the schedule from now (counted in overruns()).
   void WaitAndHandle(lcm::LCM& lcm);
-  void set_period_us(int64_t period_us) { period_us_ = period_us; }
   int64_t overruns() const { return overruns_; }
 
  private:

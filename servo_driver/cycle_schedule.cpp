@@ -8,13 +8,19 @@ namespace {
 constexpr int64_t kMarginUs = 1000;
 // Intervals longer than this are a pause of the controller, not its period.
 constexpr int64_t kLongestIntervalUs = 1000000;
+// A peak that decays over about eight cycles of its kind.
+int64_t DecayingPeak(int64_t peak, int64_t cost) {
+  return std::max(cost, peak - (peak - cost) / 8);
+}
 }  // namespace
 
 CycleSchedule::CycleSchedule(int64_t period_us) : period_us_(std::max<int64_t>(period_us, 0)) {}
 
 void CycleSchedule::OnCommand(int64_t now_us) {
   const int64_t interval = last_command_us_ < 0 ? -1 : now_us - last_command_us_;
-  if (interval > 0 && interval < kLongestIntervalUs) {
+  // Two commands close together (a burst after a delay on the bus) say nothing of the period.
+  const bool burst = command_interval_us_ > 0 && interval < command_interval_us_ / 4;
+  if (interval > 0 && interval < kLongestIntervalUs && !burst) {
     // Smoothed over about eight commands, so that one late arrival hardly moves it.
     command_interval_us_ = command_interval_us_ == 0
                                ? interval
@@ -24,24 +30,28 @@ void CycleSchedule::OnCommand(int64_t now_us) {
   command_waiting_ = true;
 }
 
-void CycleSchedule::OnCycle(int64_t start_us, int64_t end_us) {
+void CycleSchedule::OnCycle(int64_t start_us, int64_t end_us, bool slow) {
   last_start_us_ = start_us;
-  const int64_t cost = std::max<int64_t>(end_us - start_us, 0);
-  // A peak that decays over about sixteen cycles: the slow reads' longer cycles count.
-  cycle_cost_us_ = std::max(cost, cycle_cost_us_ - (cycle_cost_us_ - cost) / 16);
+  last_end_us_ = std::max(end_us, start_us);
+  int64_t& peak = slow ? slow_cost_us_ : plain_cost_us_;
+  peak = DecayingPeak(peak, last_end_us_ - start_us);
   command_waiting_ = false;
 }
 
-int64_t CycleSchedule::NextDue() const {
+int64_t CycleSchedule::NextDue(bool next_is_slow) const {
   if (command_waiting_) return last_command_us_;
   if (last_start_us_ < 0) return 0;
-  const int64_t timed = last_start_us_ + period_us_;
+  // A cycle cannot start before the last one ended (a period shorter than a cycle).
+  const int64_t timed = std::max(last_start_us_ + period_us_, last_end_us_);
   if (command_interval_us_ > 0) {
     const int64_t expected = last_command_us_ + command_interval_us_;
+    // The slow reads add to a plain cycle (also before the first slow cycle is measured).
+    const int64_t cost = next_is_slow ? std::max(slow_cost_us_, plain_cost_us_) : plain_cost_us_;
     const bool expected_after_last_cycle = expected > last_start_us_;
-    const bool would_overlap =
-        timed < expected + kMarginUs && timed + cycle_cost_us_ + kMarginUs > expected;
-    if (expected_after_last_cycle && would_overlap) return expected + period_us_ / 2;
+    const bool would_overlap = timed < expected + kMarginUs && timed + cost + kMarginUs > expected;
+    if (expected_after_last_cycle && would_overlap) {
+      return expected + std::max(period_us_ / 2, 2 * kMarginUs);
+    }
   }
   return timed;
 }

@@ -69,6 +69,9 @@ struct JointFeedback {
   // Bus microseconds from the end of the Sync Write that first applied command cmd_tick to
   // the end of the Sync Read request that sampled these positions; -1 when none.
   int64_t sample_offset_us = -1;
+  // The bus clock (ServoBus::NowUs) at the end of that Sync Read request: when the
+  // positions were sampled; -1 when none were read.
+  int64_t sampled_us = -1;
   std::array<double, kNumJoints> position{};  // radians
   std::array<double, kNumJoints> velocity{};  // rad/s
   std::array<double, kNumJoints> effort{};    // N*m
@@ -130,6 +133,8 @@ class ServoDriver {
   CycleOutput Cycle(int64_t now_us);
 
   const DriverStatus& status() const { return status_; }
+  /// True when the next Cycle() also does the slow reads (every status_every_n_cycles).
+  bool NextCycleIsSlow() const { return (status_.cycles + 1) % config_.status_every_n_cycles == 0; }
   const DriverConfig& config() const { return config_; }
 
  private:

@@ -17,6 +17,7 @@ void ServoDriver::ReadFeedback(CycleOutput* out) {
   if (ids.empty()) return;
   const auto replies = client_.SyncRead(kFeedbackAddress, kFeedbackLength, ids);
   if (client_.port_lost()) return;
+  out->feedback.sampled_us = client_.last_request_end_us();
   if (last_written_tick_ >= 0) {
     out->feedback.sample_offset_us = client_.last_request_end_us() - last_written_tick_us_;
   }

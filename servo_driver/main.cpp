@@ -92,12 +92,19 @@ int Main(int argc, char** argv) {
   while (!bus::StopRequested()) {
     const int64_t now = bus::MonotonicMicros();
     if (o.duration_s > 0 && now - start_us >= o.duration_s * 1e6) break;
+    const bool slow = driver.NextCycleIsSlow();
     const int64_t t0 = bus::MonotonicMicros();
     const CycleOutput out = driver.Cycle(t0);
     const int64_t wall = bus::WallTimeMicros();
-    // Every cycle, also while the port is lost (then every joint is invalid): silence
-    // would look like a dead driver.
-    states.Publish(ToJointState(out.feedback, wall));
+    // Stamped with the wall time of the sampling (the bus clock is the monotonic one), not
+    // of the publishing, which comes after the slow reads on some cycles. Every cycle, also
+    // while the port is lost (then every joint is invalid): silence would look like a dead
+    // driver.
+    const int64_t sampled_wall =
+        out.feedback.sampled_us < 0
+            ? wall
+            : wall - std::max<int64_t>(bus::MonotonicMicros() - out.feedback.sampled_us, 0);
+    states.Publish(ToJointState(out.feedback, sampled_wall));
     if (out.status_due) statuses.Publish(ToServoStatus(driver.status(), o.port, wall, gate));
     if (o.stats && driver.status().state != DriverState::kStarting) {
       stats.Add(t0, bus::MonotonicMicros());
@@ -116,15 +123,16 @@ int Main(int argc, char** argv) {
         if (!latency_note.empty()) Log("low latency: " + latency_note);
       }
     }
-    schedule.OnCycle(t0, bus::MonotonicMicros());
+    schedule.OnCycle(t0, bus::MonotonicMicros(), slow);
     // Wait for the next cycle, handling messages as they come; an accepted command starts it
     // at once (cycle_schedule.h). Without a port there is nothing to pace against: idle at
     // 100 Hz at most.
     if (driver.status().port_open) {
-      bus::HandleUntil(*lcm, schedule.NextDue(),
-                       [&] { return schedule.NextDue() <= bus::MonotonicMicros(); });
+      const bool next_slow = driver.NextCycleIsSlow();
+      bus::HandleUntil(*lcm, schedule.NextDue(next_slow),
+                       [&] { return schedule.NextDue(next_slow) <= bus::MonotonicMicros(); });
     } else {
-      bus::HandleUntil(*lcm, std::max(schedule.NextDue(), t0 + 10000));
+      bus::HandleUntil(*lcm, std::max(schedule.NextDue(false), t0 + 10000));
     }
   }
   if (o.stats) std::fputs(stats.Line(driver.status()).c_str(), stdout);

@@ -1,5 +1,8 @@
 #include "servo_driver/servo_options.h"
 
+#include <exception>
+#include <string>
+
 #include "servo_driver/serial_bus.h"
 
 namespace hexapod::servo {
@@ -26,9 +29,22 @@ void AddServoFlags(CLI::App& app, Options* o) {
   bus::AddBusFlags(app, &o->bus);
   bus::AddAuthFlags(app, &o->bus);
   bus::AddTakeoverFlag(app, &o->bus);
-  app.add_option("--rate", o->rate_hz, "bus cycles per second; 0 = as fast as the bus allows")
+  app.add_option("--rate", o->rate_hz,
+                 "timed bus cycles per second between commands (an accepted command starts a "
+                 "cycle at once); 0 = back to back, as fast as the bus allows; else 1 to 2000")
       ->capture_default_str()
-      ->check(bus::FiniteRange(0.0, 2000.0));
+      ->check(bus::FiniteRange(0.0, 2000.0))
+      ->check(
+          [](const std::string& s) {
+            double hz = 0;
+            try {
+              hz = std::stod(s);
+            } catch (const std::exception&) {
+              return std::string("not a number: ") + s;
+            }
+            return hz == 0 || hz >= 1 ? std::string() : std::string("0, or at least 1 Hz");
+          },
+          "0 or 1..2000");
   app.add_option("--ramp-time", o->driver.ramp_time_s,
                  "s, takeover ramp from the present pose to the commanded one")
       ->capture_default_str()

@@ -246,5 +246,32 @@ TEST(TwinCompareTest, LeavesOutWhatFollowsACommandTheHardwareHeldLonger) {
   EXPECT_NEAR(m.max_abs_rad, 0.001, 1e-9);
 }
 
+// The hardware applies command 6 `late_us` after its time and the others on time, so it holds
+// 5 for a period + late_us and 6 for a period - late_us. Each tick has a second hardware state
+// 15 ms in; tick 3's is stamped 8 ms late: only a tick's first state dates the command.
+TwinMeasure HardwareLate(int64_t late_us) {
+  TwinComparer c;
+  auto applied = [&](int64_t tick) { return 20000 * tick + (tick == 6 ? late_us : 0); };
+  for (int64_t tick = 1; tick <= 12; ++tick) {
+    c.Add(Stamped(joint_state_t::SOURCE_SIM, tick, 0.1 * tick, 20000 * tick, 20000));
+    const double hw = 0.1 * (tick - 1) + 0.026;
+    c.Add(Stamped(joint_state_t::SOURCE_HARDWARE, tick, hw, applied(tick), 5000));
+    joint_state_t later =
+        Stamped(joint_state_t::SOURCE_HARDWARE, tick, hw + 0.05, applied(tick), 15000);
+    if (tick == 3) later.utime += 8000;
+    c.Add(later);
+  }
+  return c.Stats().measured;
+}
+
+TEST(TwinCompareTest, AHoldWithinAQuarterPeriodIsInStepBeyondItNot) {
+  const TwinMeasure inside = HardwareLate(4900);  // held 24.9 ms and 15.1 ms
+  const TwinMeasure outside = HardwareLate(5100);
+  EXPECT_EQ(inside.out_of_step, 2 * 2);           // ticks 1 and 2, both states
+  EXPECT_EQ(outside.out_of_step, 2 * 2 + 3 * 2);  // and ticks 6, 7 and 8
+  EXPECT_EQ(inside.samples, 20);
+  EXPECT_EQ(outside.samples, 14);
+}
+
 }  // namespace
 }  // namespace hexapod::launch

@@ -10,11 +10,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -182,6 +184,72 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
   EXPECT_EQ(emu.Stop(SIGTERM), 0) << emu.Stderr();
   const std::string log = drv.Stderr();
   EXPECT_NE(log.find("port lost"), std::string::npos) << log;
+}
+
+TEST_F(ProcessTest, TheDriverAppliesACommandAsItArrives) {
+  // Each command is sent 1 ms after one of the driver's states. On a free-running 100 Hz
+  // timer the driver would apply it at its next cycle, about 9 ms later; it starts a cycle
+  // for it at once instead (cycle_schedule.h). The hardware state dates the application:
+  // utime (when it was sampled) - sample_offset_us.
+  ChildProcess emu({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--load", "none"});
+  ASSERT_TRUE(emu.started());
+  for (int i = 0; i < 200 && !std::filesystem::exists(Path("bus")); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(std::filesystem::exists(Path("bus"))) << emu.Stderr();
+  ChildProcess drv({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.1"});
+  ASSERT_TRUE(drv.started());
+
+  struct Applied {
+    int states = 0;
+    std::map<int64_t, int64_t> applied_us;  // cmd_tick -> first utime - sample_offset_us
+    void On(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      hexapod::joint_state_t m;
+      if (bus::SafeDecode(rbuf, &m) != bus::DecodeStatus::kOk) return;
+      ++states;
+      if (m.cmd_tick >= 0 && m.sample_offset_us >= 0) {
+        applied_us.emplace(m.cmd_tick, m.utime - m.sample_offset_us);
+      }
+    }
+  } seen;
+  lcm::LCM lcm;
+  ASSERT_TRUE(lcm.good());
+  lcm.subscribe(channels::kJointState, &Applied::On, &seen);
+
+  const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
+  hexapod::joint_cmd_t cmd{};
+  for (int j = 0; j < kNumJoints; ++j) cmd.position[j] = robot.home_rad[j % 3];
+  cmd.torque_enable = true;
+  cmd.teleop_seq = -1;
+  cmd.state_tick = -1;
+  cmd.period_s = 0.02;
+  cmd.controller_id = 0x5e570;
+  std::map<int64_t, int64_t> sent_us;
+  for (int k = 0; k < 200; ++k) {
+    // Wait for the driver's next state, then 1 ms.
+    const int before = seen.states;
+    for (int i = 0; i < 100 && seen.states == before; ++i) bus::HandleFor(lcm, 5);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ++cmd.tick;
+    cmd.utime = bus::WallTimeMicros();
+    sent_us[cmd.tick] = cmd.utime;
+    lcm.publish(channels::kJointCmd, &cmd);
+    bus::HandleFor(lcm, 12);
+  }
+  std::vector<int64_t> delays;
+  for (const auto& [tick, sent] : sent_us) {
+    const auto it = seen.applied_us.find(tick);
+    if (tick > 100 && it != seen.applied_us.end()) delays.push_back(it->second - sent);
+  }
+  ASSERT_GE(delays.size(), 50u) << drv.Stderr();
+  std::sort(delays.begin(), delays.end());
+  const int64_t median = delays[delays.size() / 2];
+  std::printf("applied %lld us after sending (median of %zu)\n", static_cast<long long>(median),
+              delays.size());
+  EXPECT_LT(median, 4000) << "the driver waits for its timer";
+  EXPECT_GT(median, -1000);
+  EXPECT_EQ(drv.Stop(SIGTERM), 0) << drv.Stderr();
+  EXPECT_EQ(emu.Stop(SIGTERM), 0) << emu.Stderr();
 }
 
 TEST_F(ProcessTest, EmulatorServosStartAtTheDescriptionsPose) {

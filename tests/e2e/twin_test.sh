@@ -94,10 +94,12 @@ awk -v a="$tool" -v b="$mine" 'BEGIN {
 }' || fail "the comparer's figures differ from the independent interpolation"
 # The driver puts each command on the bus when it arrives (servo_driver/cycle_schedule.h): it
 # is applied within a few milliseconds of reaching the logger (median). On a free-running
-# 100 Hz timer it was applied anywhere from 0 to 10 ms later, at a phase that held for a run.
+# 100 Hz timer it was applied anywhere from 0 to 10 ms later, at a phase that held for a run,
+# so this fails for most runs of such a driver, not all; servo_process_test's
+# TheDriverAppliesACommandAsItArrives times the commands so that it fails every time.
 "$bin/hexapod-log" export "$log" --channel HEXAPOD_JOINT_CMD --format csv >"$work/cmds.csv"
 delay=$(awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  FILENAME ~ /cmds/ { if (!($c["tick"] in rx)) rx[$c["tick"]] = $c["log_utime"]; next }
+  NR == FNR { if (!($c["tick"] in rx)) rx[$c["tick"]] = $c["log_utime"]; next }
   $c["source"] == 2 && $c["cmd_tick"] >= 0 && $c["sample_offset_us"] >= 0 && !($c["cmd_tick"] in seen) {
     seen[$c["cmd_tick"]] = 1
     if ($c["cmd_tick"] in rx) print $c["utime"] - $c["sample_offset_us"] - rx[$c["cmd_tick"]]
