@@ -18,13 +18,15 @@ CycleSchedule::CycleSchedule(int64_t period_us) : period_us_(std::max<int64_t>(p
 
 void CycleSchedule::OnCommand(int64_t now_us) {
   const int64_t interval = last_command_us_ < 0 ? -1 : now_us - last_command_us_;
-  // Two commands close together (a burst after a delay on the bus) say nothing of the period.
-  const bool burst = command_interval_us_ > 0 && interval < command_interval_us_ / 4;
-  if (interval > 0 && interval < kLongestIntervalUs && !burst) {
-    // Smoothed over about eight commands, so that one late arrival hardly moves it.
-    command_interval_us_ = command_interval_us_ == 0
-                               ? interval
-                               : command_interval_us_ + (interval - command_interval_us_) / 8;
+  if (interval >= 0 && interval < kLongestIntervalUs) {
+    // The median: a late command, a burst after a delay on the bus or a pause shorter than
+    // the cut-off moves it by one place at most, and it forgets them after eight commands.
+    intervals_us_[intervals_ % intervals_us_.size()] = interval;
+    ++intervals_;
+    const size_t n = std::min<size_t>(intervals_, intervals_us_.size());
+    std::array<int64_t, 8> sorted = intervals_us_;
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.begin() + n);
+    command_interval_us_ = sorted[n / 2];
   }
   last_command_us_ = now_us;
   command_waiting_ = true;

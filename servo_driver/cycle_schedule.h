@@ -10,6 +10,7 @@
 // command is expected waits for that command instead, up to half a period past it (at least
 // 2 ms). Pure: the shell passes the monotonic times (microseconds).
 
+#include <array>
 #include <cstdint>
 
 namespace hexapod::servo {
@@ -27,7 +28,8 @@ class CycleSchedule {
   /// do the slow reads (ServoDriver::NextCycleIsSlow), which take longer on the bus.
   int64_t NextDue(bool next_is_slow) const;
 
-  /// The commands' period as measured (smoothed), 0 before two commands.
+  /// The commands' period as measured: the median of the last intervals between commands
+  /// (pauses of a second or more left out), 0 before two commands.
   int64_t command_interval_us() const { return command_interval_us_; }
 
  private:
@@ -37,6 +39,8 @@ class CycleSchedule {
   int64_t plain_cost_us_ = 0, slow_cost_us_ = 0;
   bool command_waiting_ = false;
   int64_t last_command_us_ = -1;
+  std::array<int64_t, 8> intervals_us_{};  // a ring of the last intervals
+  int64_t intervals_ = 0;                  // how many were seen (the ring holds up to 8)
   int64_t command_interval_us_ = 0;
 };
 

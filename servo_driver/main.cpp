@@ -96,14 +96,15 @@ int Main(int argc, char** argv) {
     const int64_t t0 = bus::MonotonicMicros();
     const CycleOutput out = driver.Cycle(t0);
     const int64_t wall = bus::WallTimeMicros();
-    // Stamped with the wall time of the sampling (the bus clock is the monotonic one), not
-    // of the publishing, which comes after the slow reads on some cycles. Every cycle, also
+    // Stamped with the wall time of the sampling (on the bus clock), not of the publishing,
+    // which comes after the slow reads on some cycles; the bus clock's sample time is a
+    // model of the wire, so when it is still ahead, the publishing's. Every cycle, also
     // while the port is lost (then every joint is invalid): silence would look like a dead
     // driver.
     const int64_t sampled_wall =
         out.feedback.sampled_us < 0
             ? wall
-            : wall - std::max<int64_t>(bus::MonotonicMicros() - out.feedback.sampled_us, 0);
+            : wall - std::max<int64_t>(serial.NowUs() - out.feedback.sampled_us, 0);
     states.Publish(ToJointState(out.feedback, sampled_wall));
     if (out.status_due) statuses.Publish(ToServoStatus(driver.status(), o.port, wall, gate));
     if (o.stats && driver.status().state != DriverState::kStarting) {

@@ -1,6 +1,6 @@
 #include "servo_driver/servo_options.h"
 
-#include <exception>
+#include <cstdlib>
 #include <string>
 
 #include "servo_driver/serial_bus.h"
@@ -31,17 +31,13 @@ void AddServoFlags(CLI::App& app, Options* o) {
   bus::AddTakeoverFlag(app, &o->bus);
   app.add_option("--rate", o->rate_hz,
                  "timed bus cycles per second between commands (an accepted command starts a "
-                 "cycle at once); 0 = back to back, as fast as the bus allows; else 1 to 2000")
+                 "cycle as soon as the bus is free); 0 = back to back, as fast as the bus "
+                 "allows; else 1 to 2000")
       ->capture_default_str()
       ->check(bus::FiniteRange(0.0, 2000.0))
       ->check(
           [](const std::string& s) {
-            double hz = 0;
-            try {
-              hz = std::stod(s);
-            } catch (const std::exception&) {
-              return std::string("not a number: ") + s;
-            }
+            const double hz = std::strtod(s.c_str(), nullptr);  // FiniteRange checked it
             return hz == 0 || hz >= 1 ? std::string() : std::string("0, or at least 1 Hz");
           },
           "0 or 1..2000");

@@ -144,16 +144,48 @@ TEST(CycleSchedule, BackToBackAsFastAsTheBusAllowsButCommandsFirst) {
   EXPECT_GE(starts.size(), 50u);  // about three cycles a command
 }
 
-TEST(CycleSchedule, OneLateCommandOrABurstHardlyMovesTheExpectedPeriod) {
+TEST(CycleSchedule, TheExpectedPeriodIgnoresALateCommandABurstAndAPause) {
   CycleSchedule s(10000);
-  for (int i = 0; i < 20; ++i) s.OnCommand(20000 * i);
+  int64_t t = 0;
+  for (int i = 0; i < 20; ++i, t += 20000) s.OnCommand(t);
+  t -= 20000;
   EXPECT_EQ(s.command_interval_us(), 20000);
-  s.OnCommand(20000 * 19 + 28000);
-  EXPECT_NEAR(s.command_interval_us(), 21000, 1);
-  s.OnCommand(20000 * 19 + 28050);  // a second one right behind it
-  EXPECT_NEAR(s.command_interval_us(), 21000, 1);
-  s.OnCommand(20000 * 19 + 28050 + 5000000);  // a pause is not a period
-  EXPECT_NEAR(s.command_interval_us(), 21000, 1);
+  s.OnCommand(t += 28000);  // late
+  EXPECT_EQ(s.command_interval_us(), 20000);
+  s.OnCommand(t += 50);  // a second one right behind it
+  EXPECT_EQ(s.command_interval_us(), 20000);
+  s.OnCommand(t += 900000);  // the controller paused, then goes on at 50 Hz
+  EXPECT_EQ(s.command_interval_us(), 20000);
+  s.OnCommand(t += 5000000);  // a pause of seconds is not an interval at all
+  for (int i = 0; i < 3; ++i) s.OnCommand(t += 20000);
+  EXPECT_EQ(s.command_interval_us(), 20000);
+}
+
+TEST(CycleSchedule, ALongFirstIntervalIsForgotten) {
+  CycleSchedule s(10000);
+  int64_t t = 0;
+  s.OnCommand(t);
+  s.OnCommand(t += 400000);
+  EXPECT_EQ(s.command_interval_us(), 400000);
+  for (int i = 0; i < 4; ++i) s.OnCommand(t += 20000);
+  EXPECT_EQ(s.command_interval_us(), 20000);
+}
+
+TEST(CycleSchedule, ASlowCycleThatWouldRunIntoTheNextCommandWaitsForIt) {
+  // A 1 Mbps bus: 5.1 ms a plain cycle, 12.9 ms with the slow reads. 10 ms after a command,
+  // a plain cycle ends before the next command; one with the slow reads would not.
+  CycleSchedule s(10000);
+  int64_t t = 0;
+  for (int i = 0; i < 10; ++i, t += 20000) {
+    s.OnCommand(t);
+    s.OnCycle(t, t + 5100, false);
+  }
+  t -= 20000;
+  s.OnCycle(t + 10000, t + 22900, true);  // a slow one, measured
+  s.OnCommand(t += 20000);
+  s.OnCycle(t, t + 5100, false);
+  EXPECT_EQ(s.NextDue(false), t + 10000);
+  EXPECT_EQ(s.NextDue(true), t + 20000 + 5000);
 }
 
 }  // namespace

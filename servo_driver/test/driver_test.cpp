@@ -162,6 +162,28 @@ TEST_F(DriverTest, BumplessRampThenTrackingReachesTheServosAsTheRightTicks) {
   }
 }
 
+TEST_F(DriverTest, SaysWhichCycleDoesTheSlowReadsAndWhenItSampled) {
+  const auto home = Home();
+  Run(2.5, &home);
+  ASSERT_EQ(State(), DriverState::kTracking);
+  events_.clear();
+  int slow = 0;
+  for (int i = 0; i < 30; ++i) {
+    const bool predicted = driver_->NextCycleIsSlow();
+    const int64_t cycle_start = next_;
+    const CycleOutput out = Step(&home);
+    // Without events a status is due exactly on the slow-read cycles.
+    ASSERT_TRUE(out.events.empty());
+    EXPECT_EQ(out.status_due, predicted) << i;
+    slow += predicted;
+    // Sampled on the bus clock within this cycle, the sample offset after the write.
+    EXPECT_GT(out.feedback.sampled_us, cycle_start);
+    EXPECT_LT(out.feedback.sampled_us, cycle_start + 10000);
+    EXPECT_GE(out.feedback.sampled_us - out.feedback.sample_offset_us, cycle_start);
+  }
+  EXPECT_EQ(slow, 3);  // every 10th
+}
+
 TEST_F(DriverTest, CommandsStopThenHoldThenResumeWithARamp) {
   const auto home = Home();
   Run(3.0, &home);

@@ -197,7 +197,10 @@ TEST_F(ProcessTest, TheDriverAppliesACommandAsItArrives) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ASSERT_TRUE(std::filesystem::exists(Path("bus"))) << emu.Stderr();
-  ChildProcess drv({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.1"});
+  // Long reply margins and faults only reported: a starved emulator must not stop the driver
+  // writing (this test is about when it writes).
+  ChildProcess drv({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.1",
+                    "--reply-margin-us", "20000", "--fault-action", "report"});
   ASSERT_TRUE(drv.started());
 
   struct Applied {
@@ -287,6 +290,8 @@ TEST_F(ProcessTest, BadFlagsAndBadFilesExitNonZeroWithAClearMessage) {
   EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--baud", "250000"}, &out),
             0);
   EXPECT_NE(out.find("unsupported baud rate"), std::string::npos) << out;
+  EXPECT_NE(RunCommand({kBin + "/hexapod-servo", "--port", "/dev/null", "--rate", "0.5"}, &out), 0);
+  EXPECT_NE(out.find("at least 1 Hz"), std::string::npos) << out;
   std::string text = ReadFile(DefaultCalibrationPath());
   text.replace(text.find("id = 4\n"), 7, "id = 400\n");
   { std::ofstream(Path("bad.toml")) << text; }
