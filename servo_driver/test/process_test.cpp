@@ -90,6 +90,13 @@ class ProcessTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  // Waits up to 2 s for the emulator's pty link, Path("bus").
+  bool WaitForLink() const {
+    for (int i = 0; i < 200 && !std::filesystem::exists(Path("bus")); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return std::filesystem::exists(Path("bus"));
+  }
   std::filesystem::path dir_;
 };
 
@@ -98,10 +105,7 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
   ChildProcess emu({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--control", Path("ctl"),
                     "--state-file", Path("state.json"), "--spread", "30", "--load", "none"});
   ASSERT_TRUE(emu.started());
-  for (int i = 0; i < 200 && !std::filesystem::exists(Path("bus")); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_TRUE(std::filesystem::exists(Path("bus"))) << emu.Stderr();
+  ASSERT_TRUE(WaitForLink()) << emu.Stderr();
   ChildProcess drv({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.3",
                     "--retry-interval", "0.1", "--reply-margin-us", "20000"});
   ASSERT_TRUE(drv.started());
@@ -193,10 +197,7 @@ TEST_F(ProcessTest, TheDriverAppliesACommandAsItArrives) {
   // utime (when it was sampled) - sample_offset_us.
   ChildProcess emu({kBin + "/hexapod-servo-emu", "--link", Path("bus"), "--load", "none"});
   ASSERT_TRUE(emu.started());
-  for (int i = 0; i < 200 && !std::filesystem::exists(Path("bus")); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_TRUE(std::filesystem::exists(Path("bus"))) << emu.Stderr();
+  ASSERT_TRUE(WaitForLink()) << emu.Stderr();
   // Long reply margins and faults only reported: a starved emulator must not stop the driver
   // writing (this test is about when it writes).
   ChildProcess drv({kBin + "/hexapod-servo", "--port", Path("bus"), "--ramp-time", "0.1",
