@@ -438,11 +438,4 @@ double StandingHeight(const RobotDescription& robot, const PerJoint& q) {
   return height;
 }
 
-PerJoint UniformPose(const std::array<double, 3>& leg_q) {
-  PerJoint q{};
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    for (int j = 0; j < 3; ++j) q[JointIndex(leg, j)] = leg_q[j];
-  return q;
-}
-
 }  // namespace hexapod::sim

@@ -141,7 +141,4 @@ class OdeModel {
 /// brackets under it.
 double StandingHeight(const RobotDescription& robot, const PerJoint& q);
 
-/// The same joint angles for every leg: [hip, knee, ankle] repeated six times.
-PerJoint UniformPose(const std::array<double, 3>& leg_q);
-
 }  // namespace hexapod::sim

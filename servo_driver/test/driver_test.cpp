@@ -27,11 +27,7 @@ const Calibration& Cal() {
   return cal;
 }
 
-std::array<double, kNumJoints> Home() {
-  std::array<double, kNumJoints> q{};
-  for (int j = 0; j < kNumJoints; ++j) q[j] = Robot().home_rad[j % 3];
-  return q;
-}
+PerJoint Home() { return UniformPose(Robot().home_rad); }
 
 // Servos power up spread around their centres (as a robot lying on the floor would).
 std::vector<int> StartTicks() {

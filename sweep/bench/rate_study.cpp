@@ -114,7 +114,7 @@ Walk RunWalk(double rate_hz, const std::string& command) {
 // 10 s standing in the home pose, holding it.
 Stand RunStand(double rate_hz) {
   sweep::MissionSetup s = Setup(rate_hz, "0 neutral\n10 end\n");
-  const double h0 = sim::StandingHeight(s.robot, sim::UniformPose(s.robot.home_rad));
+  const double h0 = sim::StandingHeight(s.robot, UniformPose(s.robot.home_rad));
   double sum = 0, sum2 = 0, last = h0;
   int n = 0;
   const MissionMetrics m = sweep::RunMission(s, [&](const sweep::TickView& v) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "robot_model/joint_command.h"
 #include "servo_driver/emulator/emulated_servos.h"
 
 namespace hexapod::servo::emu {
@@ -24,11 +25,7 @@ const Calibration& Cal() {
 
 using Angles = std::array<double, kNumJoints>;
 
-Angles Home() {
-  Angles q{};
-  for (int j = 0; j < kNumJoints; ++j) q[j] = Robot().home_rad[j % kJointsPerLeg];
-  return q;
-}
+Angles Home() { return UniformPose(Robot().home_rad); }
 
 // Calls the model until its body stops moving (the Gauss-Newton steps converge).
 Angles Settled(DynamicLoad* load, const Angles& q, int calls = 50) {

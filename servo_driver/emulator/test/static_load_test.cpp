@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "robot_model/joint_command.h"
+
 namespace hexapod::servo::emu {
 namespace {
 
@@ -14,11 +16,7 @@ const RobotDescription& Robot() {
   return r;
 }
 
-std::array<double, kNumJoints> Home() {
-  std::array<double, kNumJoints> q{};
-  for (int j = 0; j < kNumJoints; ++j) q[j] = Robot().home_rad[j % kJointsPerLeg];
-  return q;
-}
+PerJoint Home() { return UniformPose(Robot().home_rad); }
 
 TEST(StaticLoad, SixFeetShareTheWeightAlike) {
   const StaticLoad load(Robot(), LoadCalibration(DefaultCalibrationPath(), Robot()));
