@@ -38,6 +38,18 @@ const std::string kBin = HEXAPOD_BIN_DIR;
 
 using hexapod::test::ChildProcess;
 
+// A command of the home pose from one controller (the gate follows one non-zero id), tick 0.
+hexapod::joint_cmd_t HomeCommand(const RobotDescription& robot) {
+  hexapod::joint_cmd_t cmd{};
+  for (int j = 0; j < kNumJoints; ++j) cmd.position[j] = robot.home_rad[j % kJointsPerLeg];
+  cmd.torque_enable = true;
+  cmd.teleop_seq = -1;
+  cmd.state_tick = -1;
+  cmd.period_s = 0.02;
+  cmd.controller_id = 0x5e570;
+  return cmd;
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -118,14 +130,8 @@ TEST_F(ProcessTest, DriverAndEmulatorOverAPtyAndLcm) {
 
   const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
   const Calibration cal = LoadCalibration(DefaultCalibrationPath(), robot);
-  hexapod::joint_cmd_t cmd{};
-  for (int j = 0; j < kNumJoints; ++j) cmd.position[j] = robot.home_rad[j % 3];
+  hexapod::joint_cmd_t cmd = HomeCommand(robot);
   cmd.position[0] = 0.2;
-  cmd.torque_enable = true;
-  cmd.teleop_seq = -1;
-  cmd.state_tick = -1;
-  cmd.period_s = 0.02;
-  cmd.controller_id = 0x5e570;  // the gate follows one non-zero controller id
   // Publishes commands at 50 Hz for `seconds` (or just listens when `send` is false).
   auto drive = [&](double seconds, bool send) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -220,14 +226,7 @@ TEST_F(ProcessTest, TheDriverAppliesACommandAsItArrives) {
   ASSERT_TRUE(lcm.good());
   lcm.subscribe(channels::kJointState, &Applied::On, &seen);
 
-  const RobotDescription robot = LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG);
-  hexapod::joint_cmd_t cmd{};
-  for (int j = 0; j < kNumJoints; ++j) cmd.position[j] = robot.home_rad[j % 3];
-  cmd.torque_enable = true;
-  cmd.teleop_seq = -1;
-  cmd.state_tick = -1;
-  cmd.period_s = 0.02;
-  cmd.controller_id = 0x5e570;
+  hexapod::joint_cmd_t cmd = HomeCommand(LoadRobotDescription(HEXAPOD_DEFAULT_CONFIG));
   std::map<int64_t, int64_t> sent_us;
   for (int k = 0; k < 200; ++k) {
     // Wait for the driver's next state, then 1 ms.
