@@ -113,8 +113,7 @@ double GaitCore::LandingHeight(int leg) const {
   // Within the dead band, on the plane: the pressing foot lifts the body a little, and that
   // small bias (0.2 to 0.7 mm measured on flat ground) would add up landing after landing.
   const double step = std::abs(clearance) < kLandingDeadBandM ? 0.0 : clearance;
-  const Eigen::Vector3d& a = s_.anchor[leg];
-  return (*plane)[0] + (*plane)[1] * a.x() + (*plane)[2] * a.y() + step;
+  return PlaneHeightAt(*plane, s_.anchor[leg]) + step;
 }
 
 double GaitCore::GroundHeightGoal() const {

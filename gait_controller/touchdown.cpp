@@ -38,8 +38,7 @@ std::array<double, kNumLegs> MeasuredClearance(const RobotKinematics& kin,
   out.fill(std::numeric_limits<double>::quiet_NaN());
   const std::optional<Eigen::Vector3d> plane = PlaneThrough(feet, stance);  // z = a + b x + c y
   if (!plane) return out;
-  for (int i = 0; i < kNumLegs; ++i)
-    out[i] = feet[i].z() - ((*plane)[0] + (*plane)[1] * feet[i].x() + (*plane)[2] * feet[i].y());
+  for (int i = 0; i < kNumLegs; ++i) out[i] = feet[i].z() - PlaneHeightAt(*plane, feet[i]);
   return out;
 }
 

@@ -17,6 +17,10 @@ namespace hexapod::gait {
 /// nullopt when they span no plane (fewer than three, or in a line).
 std::optional<Eigen::Vector3d> PlaneThrough(const FootArray& points,
                                             const std::array<bool, kNumLegs>& use);
+/// That plane's height z at the point's x and y.
+inline double PlaneHeightAt(const Eigen::Vector3d& plane, const Eigen::Vector3d& point) {
+  return plane[0] + plane[1] * point.x() + plane[2] * point.y();
+}
 
 /// Touch-down confirmation's measure: each foot's height (m) above the ground as the robot
 /// itself measures it, the least-squares plane z = a + b x + c y through the measured feet
