@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gait_controller/controller_lcm.h"
+#include "robot_model/attitude.h"
 #include "sim_ode/sim_lcm.h"
 #include "sim_ode/true_stability.h"
 
@@ -59,7 +60,7 @@ LockstepWalk WalkInLockstep(const RobotDescription& robot, const LockstepWalkOpt
     }
     if (n < fail_tick) continue;
     const Eigen::Vector3d up = truth.body.orientation * Eigen::Vector3d::UnitZ();
-    const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
+    const double tilt = Tilt(truth.body.orientation);
     r.max_tilt_rad = std::max(r.max_tilt_rad, tilt);
     r.lowest_body_m =
         std::min(r.lowest_body_m, truth.body.position.z() - robot.body_thickness_m / 2 * up.z() -
