@@ -457,7 +457,10 @@ TEST_F(TeleopProcessTest, ScriptModeFollowsTheSimClock) {
     js.tick = i;
     bus.lcm().publish(channels::kJointState, &js);
     sent.push_back(u);
-    if (i % 7 == 3) {
+    // The traffic to ignore only once teleop follows this clock (it has published): a teleop
+    // that joins the bus between a state and the stale one after it would start from the
+    // stale one, a time never sent as the clock's.
+    if (i % 7 == 3 && !bus.Teleop().empty()) {
       joint_state_t hw = js;
       hw.source = joint_state_t::SOURCE_HARDWARE;
       hw.utime = 42;
